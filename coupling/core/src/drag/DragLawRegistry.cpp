@@ -1,0 +1,20 @@
+// The one table of drag laws: name -> creator. Add a law here.
+#include "bedflow/coupling/drag/DragLaw.hpp"
+#include "bedflow/coupling/drag/SingleSphereLaws.hpp"
+
+namespace bedflow::coupling {
+
+const DragLawRegistry& DragLawRegistry::builtIn()
+{
+    static const DragLawRegistry registry = [] {
+        DragLawRegistry r;
+        r.add("SchillerNaumann", [] { return std::make_unique<SchillerNaumannDrag>(); });
+        r.add("Ergun",           [] { return std::make_unique<ErgunDrag>(); });
+        r.add("WenYu",           [] { return std::make_unique<WenYuDrag>(); });
+        r.add("Gidaspow",        [] { return std::make_unique<GidaspowDrag>(); });
+        return r;
+    }();
+    return registry;
+}
+
+}  // namespace bedflow::coupling
