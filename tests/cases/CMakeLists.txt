@@ -11,3 +11,7 @@ set_tests_properties(case.smoke.channel.serial PROPERTIES
     LABELS "case" FIXTURES_SETUP channelSerial TIMEOUT 300)
 set_tests_properties(case.smoke.channel.np2 PROPERTIES
     LABELS "case;parallel" FIXTURES_REQUIRED channelSerial TIMEOUT 300)
+
+add_test(NAME case.setup.errorMessages
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_errors.sh ${CASE_WORK}/setupErrors)
+set_tests_properties(case.setup.errorMessages PROPERTIES LABELS "case" TIMEOUT 120)
