@@ -1,0 +1,26 @@
+// Registers every LIGGGHTS style of bedflow into a LIGGGHTS instance.
+#ifndef BEDFLOW_REGISTER_STYLES_H
+#define BEDFLOW_REGISTER_STYLES_H
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS
+{
+class LAMMPS;
+}
+
+namespace bedflow
+{
+
+//- Registers the rows of the style table (registration/style_table.cpp)
+//  into the contact-model, pair, wall, fix and compute factories of `lmp`.
+//  Call once per LIGGGHTS instance, before its input is read.
+void registerStyles(LAMMPS_NS::LAMMPS* lmp);
+
+//- The keywords of the style table, in table order, for messages and docs.
+std::vector<std::string> registeredStyleKeywords();
+
+}  // namespace bedflow
+
+#endif

@@ -1,0 +1,79 @@
+"""Helpers of the LIGGGHTS case tests: run liggghts-bedflow in a scratch
+folder, read its outputs, and the exact solutions of the linear
+spring-dashpot impact used as references (written here, independently of the
+C++ kernel in liggghts_plugins/contact/voigt_law.h)."""
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def run_liggghts(exe, scratch, script, variables, nprocs=1, expect_failure=False):
+    """Runs `exe -in script -var k v ...` in `scratch` (wiped first) with the
+    case files of this folder; returns the text of the log (screen output)."""
+    exe = os.path.abspath(exe)
+    shutil.rmtree(scratch, ignore_errors=True)
+    os.makedirs(scratch)
+    for name in os.listdir(HERE):
+        if name.endswith(".in") or name.endswith(".stl"):
+            shutil.copy(os.path.join(HERE, name), scratch)
+    cmd = [exe, "-in", script, "-log", "log.liggghts", "-echo", "none"]
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    if nprocs > 1:
+        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    proc = subprocess.run(cmd, cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          env=env, timeout=600)
+    output = proc.stdout.decode("utf-8", errors="replace")
+    failed = proc.returncode != 0 or "ERROR" in output
+    if failed and not expect_failure:
+        sys.stdout.write(output[-4000:])
+        raise SystemExit("FAIL: %s exited with %d" % (" ".join(cmd), proc.returncode))
+    return output
+
+
+def read_table(path):
+    """Whitespace table with a title line starting with a name (fix print)."""
+    rows = []
+    with open(path) as f:
+        for line in f:
+            parts = line.split()
+            if not parts or parts[0].startswith("#"):
+                continue
+            try:
+                rows.append([float(p) for p in parts])
+            except ValueError:
+                continue  # title line
+    return rows
+
+
+# --- exact solutions of the linear spring-dashpot impact -------------------
+# m* u'' + eta u' + K u = 0, u(0) = 0, u'(0) = v0,
+# eta = 2 zeta sqrt(m* K), zeta = -ln e / sqrt(pi^2 + ln^2 e)  (spec 1.1).
+
+def damping_ratio(e):
+    return -math.log(e) / math.sqrt(math.pi ** 2 + math.log(e) ** 2)
+
+
+def impact_exact(K, e, meff, tension):
+    """(restitution, contact duration) of one impact. With tension the contact
+    lasts pi/omega_d and returns e; without it, it ends when K u + eta u' = 0
+    (Schwager & Poeschel 2007)."""
+    z = damping_ratio(e)
+    w0 = math.sqrt(K / meff)
+    wd = w0 * math.sqrt(1 - z * z)
+    if tension:
+        return e, math.pi / wd
+    phase = math.pi - math.atan2(2 * z * math.sqrt(1 - z * z), 1 - 2 * z * z)
+    t = phase / wd
+    ent = math.exp(-z * w0 * t) * abs(math.cos(phase) - z / math.sqrt(1 - z * z) * math.sin(phase))
+    return ent, t
+
+
+def sphere_mass(d, rho):
+    return rho * math.pi / 6.0 * d ** 3
