@@ -1,0 +1,40 @@
+# material_analysis: tensile / split Hopkinson tensile bar data reduction and
+# Johnson-Cook fitting. Library bedflow_material and CLI material-analysis.
+# Needs (Debian): libeigen3-dev libceres-dev nlohmann-json3-dev libcli11-dev
+# libfmt-dev libpng-dev; optional at run time: gnuplot-nox (for --plot).
+find_package(Ceres 2.0 REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(fmt REQUIRED)
+
+set(BEDFLOW_MATERIAL_SOURCES
+  src/InputError.cpp
+  src/CsvTable.cpp
+  src/JohnsonCookLaw.cpp
+  src/FlowCurve.cpp
+  src/JohnsonCookFit.cpp
+  src/ModifiedJohnsonCook.cpp
+  src/Smoothing.cpp
+  src/TensileTest.cpp
+  src/TensileTestSynth.cpp
+  src/SpecimenLaw.cpp
+)
+
+add_library(bedflow_material SHARED ${BEDFLOW_MATERIAL_SOURCES})
+target_include_directories(bedflow_material PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(bedflow_material
+  PUBLIC Eigen3::Eigen
+  PRIVATE Ceres::ceres nlohmann_json::nlohmann_json PNG::PNG fmt::fmt)
+
+set(MATERIAL_ANALYSIS_APP_SOURCES
+  app/main.cpp
+  app/Plot.cpp
+  app/JcFitCommand.cpp
+  app/TensileCommand.cpp
+  app/SynthCommand.cpp
+  app/Stubs.cpp
+)
+add_executable(material-analysis ${MATERIAL_ANALYSIS_APP_SOURCES})
+target_link_libraries(material-analysis PRIVATE bedflow_material CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,34 @@
+// The subcommands of material-analysis; each file adds one to the app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace bedflow::material::cli {
+
+void addJcFit(CLI::App& app);
+void addSynth(CLI::App& app);
+void addTensile(CLI::App& app);
+void addShtb(CLI::App& app);
+void addSensitivity(CLI::App& app);
+void addDimples(CLI::App& app);
+
+//- Directory part of a path ("" if none), for paths relative to a manifest.
+std::string directoryOf(const std::string& path);
+
+//- "350 1/s", "0.00028 1/s": a strain rate for labels.
+std::string fmtRate(double rate);
+
+//- Draw series with gnuplot into a PNG; prints a notice (not a failure) when
+//- gnuplot is missing. Each series: title, x, y, "points" or "lines".
+struct PlotSeries {
+    std::string title;
+    std::vector<double> x, y;
+    bool points = false;
+};
+void plotPng(const std::string& png, const std::string& title, const std::string& xLabel,
+             const std::string& yLabel, const std::vector<PlotSeries>& series);
+
+} // namespace bedflow::material::cli

@@ -1,0 +1,217 @@
+// jc-fit: Johnson-Cook (original or modified) from a manifest of flow curves.
+//
+//   material-analysis jc-fit --curves manifest.csv --reference-rate R
+//     --reference-temperature T0 --melting-temperature Tm --model original --out fit.json
+//
+// manifest.csv: file,strain_rate,temperature (paths relative to the manifest,
+// rate in 1/s, temperature in K); each curve: plastic_strain,true_stress_MPa
+// (or true_strain,true_stress_MPa with --strain-measure total --modulus E).
+#include "Commands.hpp"
+
+#include "bedflow/material/CsvTable.hpp"
+#include "bedflow/material/InputError.hpp"
+#include "bedflow/material/ModifiedJohnsonCook.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace bedflow::material::cli {
+namespace {
+
+struct JcFitSettings {
+    std::string manifest, out, model = "original", strainMeasure = "plastic", belowReference = "clamp", plot;
+    double referenceRate = 0, referenceTemperature = 0, meltingTemperature = 0;
+    double modulus = 0; //- [MPa], for --strain-measure total
+    JohnsonCookFitOptions options;
+};
+
+std::vector<FlowCurve> readCurves(const JcFitSettings& s, const JohnsonCookReference& ref) {
+    const TextTable manifest = TextTable::read(s.manifest, {"file", "strain_rate", "temperature"});
+    const std::size_t cFile = manifest.index("file"), cRate = manifest.index("strain_rate"),
+                      cTemp = manifest.index("temperature");
+    std::vector<FlowCurve> curves;
+    for (std::size_t r = 0; r < manifest.rows.size(); ++r) {
+        const auto& row = manifest.rows[r];
+        const std::size_t line = manifest.lines[r];
+        FlowCurve c;
+        c.name = row[cFile];
+        if (c.name.empty())
+            throw InputError::atLine(s.manifest, line, "file", "", "a curve file path relative to the manifest");
+        c.strainRate = parseFinite(row[cRate], s.manifest, line, "strain_rate");
+        if (!(c.strainRate > 0))
+            throw InputError::atLine(s.manifest, line, "strain_rate", row[cRate], "a strain rate > 0 (1/s)");
+        c.temperature = parseFinite(row[cTemp], s.manifest, line, "temperature");
+        if (!(c.temperature > 0 && c.temperature < ref.meltingTemperature))
+            throw InputError::atLine(s.manifest, line, "temperature", row[cTemp],
+                                     "an absolute temperature in K, 0 < T < melting temperature " +
+                                         std::to_string(ref.meltingTemperature) + " K");
+        const std::string path = c.name.front() == '/' ? c.name : directoryOf(s.manifest) + c.name;
+        if (s.strainMeasure == "plastic") {
+            const CsvTable t = CsvTable::read(path, {"plastic_strain", "true_stress_MPa"});
+            c.plasticStrain = t.column("plastic_strain");
+            c.trueStress = t.column("true_stress_MPa");
+        } else {
+            const CsvTable t = CsvTable::read(path, {"true_strain", "true_stress_MPa"});
+            c.trueStress = t.column("true_stress_MPa");
+            const auto& e = t.column("true_strain");
+            for (std::size_t k = 0; k < e.size(); ++k) c.plasticStrain.push_back(e[k] - c.trueStress[k] / s.modulus);
+        }
+        curves.push_back(std::move(c));
+    }
+    return curves;
+}
+
+nlohmann::json estimateJson(const ParameterEstimate& e) {
+    nlohmann::json j;
+    j["value"] = e.held ? nlohmann::json() : nlohmann::json(e.value);
+    j["identifiable"] = e.identifiable;
+    j["held"] = e.held;
+    if (e.held) j["held_at"] = e.value;
+    if (std::isfinite(e.standardError)) {
+        j["standard_error"] = e.standardError;
+        j["ci95"] = {e.lower95, e.upper95};
+    } else {
+        j["standard_error"] = nlohmann::json();
+        j["ci95"] = nlohmann::json();
+    }
+    return j;
+}
+
+nlohmann::json curvesJson(const std::vector<CurveFitError>& curves) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& c : curves)
+        list.push_back({{"file", c.name}, {"strain_rate", c.strainRate}, {"temperature", c.temperature},
+                        {"points", c.points}, {"relative_error", c.relativeError}});
+    return list;
+}
+
+void run(const JcFitSettings& s) {
+    JohnsonCookReference ref{s.referenceRate, s.referenceTemperature, s.meltingTemperature,
+                             parseBelowReference(s.belowReference, "jc-fit --below-reference")};
+    ref.validate("jc-fit (command line)");
+    if (s.strainMeasure == "total" && !(s.modulus > 0 && std::isfinite(s.modulus)))
+        throw InputError::atKey("jc-fit (command line)", "--modulus", std::to_string(s.modulus),
+                                "a Young's modulus > 0 in MPa, required with --strain-measure total");
+    if (!(s.options.maxPlasticStrain > s.options.minPlasticStrain))
+        throw InputError::atKey("jc-fit (command line)", "--max-plastic-strain",
+                                std::to_string(s.options.maxPlasticStrain),
+                                "a value above --min-plastic-strain " + std::to_string(s.options.minPlasticStrain));
+    const std::vector<FlowCurve> curves = readCurves(s, ref);
+    const JohnsonCookFitResult fit = fitJohnsonCook(curves, ref, s.options);
+
+    nlohmann::json j;
+    j["reference"] = {{"strain_rate_per_s", ref.strainRate}, {"temperature_K", ref.temperature},
+                      {"melting_temperature_K", ref.meltingTemperature},
+                      {"below_reference", toString(ref.belowReference)}};
+    j["strain_window"] = {s.options.minPlasticStrain,
+                          std::isfinite(s.options.maxPlasticStrain) ? nlohmann::json(s.options.maxPlasticStrain)
+                                                                    : nlohmann::json()};
+    j["unidentifiable"] = fit.unidentifiable;
+    nlohmann::json original;
+    for (int k = 0; k < 5; ++k) original[JohnsonCookParameters::names[k]] = estimateJson(fit.estimates[k]);
+    const auto staged = fit.staged.asArray();
+    nlohmann::json stagedJson;
+    for (int k = 0; k < 5; ++k) stagedJson[JohnsonCookParameters::names[k]] = staged[k];
+    j["units"] = {{"A", "MPa"}, {"B", "MPa"}, {"n", "-"}, {"C", "-"}, {"m", "-"}};
+    j["residual_definition"] = "(sigma_model - sigma) / sigma; relative_error = mean |residual| per curve";
+
+    if (s.model == "original") {
+        j["model"] = "original";
+        j["equation"] = "sigma = (A + B eps_p^n) (1 + C ln(epsdot/epsdot0)) (1 - T*^m)";
+        for (int k = 0; k < 5; ++k) {
+            const auto& e = fit.estimates[k];
+            j[JohnsonCookParameters::names[k]] = e.held ? nlohmann::json() : nlohmann::json(e.value);
+        }
+        j["parameters"] = original;
+        j["staged_estimate"] = stagedJson;
+        j["status"] = toString(fit.summary.status);
+        j["solver_message"] = fit.summary.message;
+        j["iterations"] = fit.summary.iterations;
+        j["residual_standard_deviation"] = fit.summary.residualStandardDeviation;
+        j["points"] = fit.summary.points;
+        j["curves"] = curvesJson(fit.curves);
+    } else {
+        const ModifiedJohnsonCookFitResult mod = fitModifiedJohnsonCook(curves, ref, fit, s.options);
+        const auto& p = mod.parameters;
+        j["model"] = "modified";
+        j["equation"] = "sigma = (A_i + B_i eps_p^n_i) (1 + C ln epsdot*) (1 - T*^m), "
+                        "X_i = X0 + X1 ln epsdot* + X2 T* + X3 ln epsdot* T*";
+        for (int k = 0; k < 4; ++k) {
+            j["A" + std::to_string(k)] = p.A[k];
+            j["B" + std::to_string(k)] = p.B[k];
+            j["n" + std::to_string(k)] = p.n[k];
+        }
+        j["C"] = fit.estimates[3].held ? nlohmann::json() : nlohmann::json(p.C);
+        j["m"] = p.mIdentifiable ? nlohmann::json(p.m) : nlohmann::json();
+        j["C_and_m_from"] = "the original Johnson-Cook fit below (held during the modified fit)";
+        j["original_fit"] = original;
+        j["status"] = toString(mod.summary.status);
+        j["solver_message"] = mod.summary.message;
+        j["iterations"] = mod.summary.iterations;
+        j["residual_standard_deviation"] = mod.summary.residualStandardDeviation;
+        j["points"] = mod.summary.points;
+        j["curves"] = curvesJson(mod.curves);
+    }
+    std::ofstream out(s.out);
+    if (!out) throw InputError(s.out + ": cannot open the file for writing (--out)");
+    out << j.dump(2) << '\n';
+
+    std::cout << "jc-fit (" << s.model << "): " << toString(fit.summary.status) << ", "
+              << curves.size() << " curves, " << fit.summary.points << " points; wrote " << s.out << '\n';
+    for (const auto& name : fit.unidentifiable)
+        std::cout << "jc-fit: " << name
+                  << " is unidentifiable from these data (covariance); it is held, not fitted\n";
+
+    if (!s.plot.empty()) {
+        std::vector<PlotSeries> series;
+        std::unique_ptr<ModifiedJohnsonCookFitResult> mod;
+        if (s.model == "modified") mod = std::make_unique<ModifiedJohnsonCookFitResult>(fitModifiedJohnsonCook(curves, ref, fit, s.options));
+        const auto params = fit.parameters.asArray();
+        for (const auto& c : curves) {
+            const FlowCurve w = window(c, s.options.minPlasticStrain, s.options.maxPlasticStrain);
+            const std::string label = std::to_string(static_cast<int>(c.temperature)) + " K, " +
+                                      fmtRate(c.strainRate);
+            series.push_back({label + " data", w.plasticStrain, w.trueStress, true});
+            PlotSeries model{label + " fit", w.plasticStrain, {}, false};
+            const double L = ref.logRate(c.strainRate), Ts = ref.homologous(c.temperature);
+            for (double e : w.plasticStrain)
+                model.y.push_back(mod ? mod->parameters.flowStress(e, L, Ts, ref.belowReference)
+                                      : JohnsonCookLaw::evaluate(params.data(), e, L, Ts, ref.belowReference, nullptr));
+            series.push_back(std::move(model));
+        }
+        plotPng(s.plot, "Johnson-Cook (" + s.model + ") fit", "equivalent plastic strain [-]",
+                "true stress [MPa]", series);
+    }
+}
+
+} // namespace
+
+void addJcFit(CLI::App& app) {
+    auto s = std::make_shared<JcFitSettings>();
+    CLI::App* sub = app.add_subcommand("jc-fit", "Fit the original or modified Johnson-Cook law to flow curves");
+    sub->add_option("--curves", s->manifest, "manifest CSV: file,strain_rate,temperature (1/s, K)")->required();
+    sub->add_option("--reference-rate", s->referenceRate, "reference strain rate epsdot0 [1/s]")->required();
+    sub->add_option("--reference-temperature", s->referenceTemperature, "reference temperature T0 [K]")->required();
+    sub->add_option("--melting-temperature", s->meltingTemperature, "melting temperature Tm [K]")->required();
+    sub->add_option("--model", s->model, "original or modified")->check(CLI::IsMember({"original", "modified"}));
+    sub->add_option("--out", s->out, "result JSON")->required();
+    sub->add_option("--strain-measure", s->strainMeasure,
+                    "plastic (curves: plastic_strain,true_stress_MPa) or total (true_strain,true_stress_MPa; needs --modulus)")
+        ->check(CLI::IsMember({"plastic", "total"}));
+    sub->add_option("--modulus", s->modulus, "Young's modulus [MPa] for --strain-measure total");
+    sub->add_option("--min-plastic-strain", s->options.minPlasticStrain, "fit window start [-]");
+    sub->add_option("--max-plastic-strain", s->options.maxPlasticStrain, "fit window end [-]");
+    sub->add_option("--below-reference", s->belowReference,
+                    "T < T0: clamp (T* -> 0, default) or odd (theta = -|T*|^m)")
+        ->check(CLI::IsMember({"clamp", "odd"}));
+    sub->add_option("--max-relative-standard-error", s->options.maxRelativeStandardError,
+                    "above this a parameter is reported unidentifiable [-]");
+    sub->add_option("--plot", s->plot, "draw data and fit into this PNG (needs gnuplot)");
+    sub->callback([s]() { run(*s); });
+}
+
+} // namespace bedflow::material::cli
