@@ -43,7 +43,11 @@ target_include_directories(bedflow_dem_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_
 
 # ------------------------------------------------------------- plugin library
 add_library(bedflow_liggghts SHARED
+  advisor/contact_law_listener.cpp
+  common/argument_reader.cpp
   contact/normal_model_voigt.cpp
+  fixes/fix_advisor.cpp
+  fixes/fix_frozen.cpp
   registration/liggghts_private_access.cpp
   registration/style_table.cpp
 )

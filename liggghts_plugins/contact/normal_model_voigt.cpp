@@ -1,6 +1,8 @@
 // Parameter reading and checking of the `voigt` normal model.
 #include "contact/normal_model_voigt.h"
 
+#include "advisor/contact_law_listener.h"
+
 #include "error.h"
 #include "fix_property_global.h"
 #include "global_properties.h"
@@ -57,11 +59,15 @@ MatrixProperty* createTangentialStiffness(PropertyRegistry& registry, const char
     return readChecked(registry, "kt", "N/m", 0.0, HUGE_VAL, "kt > 0 (a spring constant in N/m)");
 }
 
-//- 2 zeta(e) per type pair, so that eta = 2 zeta sqrt(m* K) costs one sqrt.
-MatrixProperty* createTwiceDampingRatio(PropertyRegistry& registry, const char*, bool)
+MatrixProperty* createRestitution(PropertyRegistry& registry, const char*, bool)
 {
-    MatrixProperty* matrix = readChecked(registry, "coefficientRestitution", "", 0.0, 1.0,
-                                         "0 < coefficientRestitution <= 1");
+    return readChecked(registry, "coefficientRestitution", "", 0.0, 1.0, "0 < coefficientRestitution <= 1");
+}
+
+//- 2 zeta(e) per type pair, so that eta = 2 zeta sqrt(m* K) costs one sqrt.
+MatrixProperty* createTwiceDampingRatio(PropertyRegistry& registry, const char* caller, bool checks)
+{
+    MatrixProperty* matrix = createRestitution(registry, caller, checks);
     for (int i = 1; i < matrix->rows; ++i)
     {
         for (int j = 1; j < matrix->cols; ++j)
@@ -95,6 +101,8 @@ void NormalModel<VOIGT>::connectToProperties(PropertyRegistry& registry)
     registry.registerProperty("bedflow_voigt_2zeta", &createTwiceDampingRatio);
     registry.connect("bedflow_voigt_kn", stiffness_, styleName);
     registry.connect("bedflow_voigt_2zeta", twiceDampingRatio_, styleName);
+    registry.registerProperty("bedflow_voigt_e", &createRestitution);
+    registry.connect("bedflow_voigt_e", restitution_, styleName);
     if (useKt_)
     {
         registry.registerProperty("bedflow_voigt_kt", &createTangentialStiffness);
@@ -104,6 +112,7 @@ void NormalModel<VOIGT>::connectToProperties(PropertyRegistry& registry)
     {
         error->cg(FLERR, styleName);
     }
+    bedflow::reportVoigtLawToListeners(*modify, cmb_->is_wall(), stiffness_, restitution_, allowTension_);
 }
 
 }  // namespace ContactModels

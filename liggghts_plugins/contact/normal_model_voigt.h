@@ -113,6 +113,7 @@ private:
 
     double** stiffness_ = nullptr;            //- K per type pair [N/m]
     double** twiceDampingRatio_ = nullptr;    //- 2 zeta(e) per type pair [-]
+    double** restitution_ = nullptr;          //- e per type pair [-] (for the advisor)
     double** tangentialStiffness_ = nullptr;  //- kt per type pair [N/m], use_kt only
 
     bool allowTension_ = true;

@@ -11,6 +11,8 @@
 #include "registration/liggghts_private_access.h"
 
 #include "contact/normal_model_voigt.h"
+#include "fixes/fix_advisor.h"
+#include "fixes/fix_frozen.h"
 
 #include "comm.h"
 #include "error.h"
@@ -80,6 +82,18 @@ void addGranular(LAMMPS*, const StyleRow&)
     Walls::Factory::instance().addStyle("gran", Style::HASHCODE, &createWall<Style>);
 }
 
+template<class FixType>
+LAMMPS_NS::Fix* createFix(LAMMPS* lmp, int narg, char** arg)
+{
+    return new FixType(lmp, narg, arg);
+}
+
+template<class FixType>
+void addFix(LAMMPS* lmp, const StyleRow& row)
+{
+    addFixStyle(*lmp->modify, row.keyword, &createFix<FixType>);
+}
+
 template<int Normal, int Tangential, int Cohesion = COHESION_OFF, int Rolling = ROLLING_OFF>
 constexpr StyleRow granularRow(const char* keyword)
 {
@@ -93,6 +107,8 @@ const StyleRow styleTable[] = {
     {StyleFamily::NormalModel, "voigt", &addNormalModel<VOIGT>, 0},
     granularRow<VOIGT, TANGENTIAL_HISTORY>("model voigt tangential history"),
     granularRow<VOIGT, TANGENTIAL_NO_HISTORY>("model voigt tangential no_history"),
+    {StyleFamily::Fix, "bedflow/advisor", &addFix<FixAdvisor>, 0},
+    {StyleFamily::Fix, "bedflow/frozen", &addFix<FixFrozen>, 0},
 };
 
 //- Normal models of the table (the ones whose unregistered combinations we refuse).

@@ -54,3 +54,62 @@ foreach(partner wall sphere)
     endforeach()
   endforeach()
 endforeach()
+
+# Time-step advisor on the study's own chapter-2 setting (K 4000 N/m, dt 1e-5 s,
+# 0.388 mm fines): refused, with the steps per contact in the message; warn
+# mode runs and shows the warning; a resolved time step passes.
+bedflow_lg_case(advisor_refuses_study_setting check_error.py ARGS --script study_fines.in
+  --var K=4000 --var e=0.5 --var dt=1e-5 --var mode=error
+  --expect "contact 1-2(frozen) lasts 1.041e-05 s" --expect "only 1.04 steps"
+  --expect "at least 20 steps per contact" --expect "proposal: dt <= 3.68e-07 s")
+bedflow_lg_case(advisor_warn_mode_runs check_error.py ARGS --script study_fines.in --must-run
+  --var K=4000 --var e=0.5 --var dt=1e-5 --var mode=warn --expect "WARNING: fix bedflow/advisor")
+bedflow_lg_case(advisor_accepts_resolved_step check_error.py ARGS --script study_fines.in --must-run
+  --var K=4000 --var e=0.5 --var dt=3e-7 --var mode=error --expect "1-2(frozen)" --forbid "REFUSED")
+bedflow_lg_case(advisor_refuses_stiff_spring check_error.py ARGS --script study_fines.in
+  --var K=1e6 --var e=0.5 --var dt=1e-6 --var mode=error --expect "steps per contact are needed")
+
+# Bad inputs: each must stop with a message naming the style, the keyword,
+# the bad value and what is allowed.
+set(bad_base --script bad_input.in --var K=4000 --var dt=1e-7)
+function(bedflow_bad_input name line)
+  bedflow_lg_case(bad_input_${name} check_error.py ARGS ${bad_base} --line "${line}" ${ARGN})
+endfunction()
+bedflow_lg_case(bad_input_voigt_negative_kn check_error.py ARGS --script bad_input.in
+  --var K=-5 --var e=0.5 --var dt=1e-7 --line=
+  --expect "model voigt: property 'kn' of type pair (1,1) is -5 N/m" --expect "allowed: kn > 0")
+bedflow_lg_case(bad_input_voigt_zero_restitution check_error.py ARGS --script bad_input.in
+  --var K=4000 --var e=0 --var dt=1e-7 --line=
+  --expect "property 'coefficientRestitution' of type pair (1,1) is 0" --expect "allowed: 0 < coefficientRestitution <= 1")
+bedflow_lg_case(bad_input_voigt_restitution_above_one check_error.py ARGS --script bad_input.in
+  --var K=4000 --var e=1.2 --var dt=1e-7 --line=
+  --expect "is 1.2" --expect "allowed: 0 < coefficientRestitution <= 1")
+bedflow_bad_input(voigt_tension_value "pair_style gran model voigt tangential history tension maybe"
+  --var e=0.5 --expect "pair_style gran model voigt" --expect "'tension'" --expect "'maybe'" --expect "tension on|off")
+bedflow_bad_input(voigt_unknown_keyword "pair_style gran model voigt tangential history stiff yes"
+  --var e=0.5 --expect "pair_style gran model voigt" --expect "'stiff'" --expect "Allowed settings")
+bedflow_bad_input(voigt_unregistered_combination "pair_style gran model voigt tangential history rolling_friction cdt"
+  --var e=0.5 --expect "'model voigt tangential history rolling_friction cdt' is not registered"
+  --expect "Registered combinations are: 'model voigt tangential history'")
+bedflow_bad_input(voigt_kt_missing "pair_style gran model voigt tangential history use_kt on\npair_coeff * *"
+  --var e=0.5 --expect "kt" --expect "model voigt")
+bedflow_bad_input(advisor_min_steps_zero "fix adv all bedflow/advisor min_steps 0"
+  --var e=0.5 --expect "fix bedflow/advisor (id adv): keyword 'min_steps' has value '0'" --expect "allowed: an integer >= 1")
+bedflow_bad_input(advisor_overlap_above_one "fix adv all bedflow/advisor max_overlap 1.5"
+  --var e=0.5 --expect "keyword 'max_overlap' has value '1.5'" --expect "allowed: a number between 0 and 1")
+bedflow_bad_input(advisor_mode_value "fix adv all bedflow/advisor mode maybe"
+  --var e=0.5 --expect "keyword 'mode' has value 'maybe'" --expect "allowed: error|warn")
+bedflow_bad_input(advisor_unknown_keyword "fix adv all bedflow/advisor speed 3"
+  --var e=0.5 --expect "fix bedflow/advisor (id adv): unknown keyword 'speed'" --expect "allowed keywords: mode")
+bedflow_bad_input(advisor_negative_speed "fix adv all bedflow/advisor impact_speed -1"
+  --var e=0.5 --expect "keyword 'impact_speed' has value '-1'" --expect "allowed: a number > 0")
+bedflow_bad_input(advisor_missing_value "fix adv all bedflow/advisor fall_height"
+  --var e=0.5 --expect "keyword 'fall_height' needs a value (missing)")
+bedflow_bad_input(advisor_expect_bad_type "fix adv all bedflow/advisor expect 7 0.001 1000"
+  --var e=0.5 --expect "keyword 'expect (type)' has value '7'" --expect "allowed: an atom type 1..2")
+bedflow_bad_input(frozen_unknown_keyword "fix bedfix bed bedflow/frozen exclude yes"
+  --var e=0.5 --expect "fix bedflow/frozen (id bedfix): unknown keyword 'exclude'" --expect "allowed keywords: exclude_pairs")
+bedflow_bad_input(frozen_group_all "fix bedfix all bedflow/frozen"
+  --var e=0.5 --expect "fix bedflow/frozen (id bedfix): group 'all' cannot be frozen")
+bedflow_bad_input(frozen_but_integrated "fix bedfix bed bedflow/frozen\nfix nve2 all nve/sphere"
+  --var e=0.5 --expect "fix nve/sphere (id nve2) integrates 1 frozen particles of group 'bed'")

@@ -11,15 +11,19 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def run_liggghts(exe, scratch, script, variables, nprocs=1, expect_failure=False):
+def run_liggghts(exe, scratch, script, variables, nprocs=1, expect_failure=False, files=None):
     """Runs `exe -in script -var k v ...` in `scratch` (wiped first) with the
-    case files of this folder; returns the text of the log (screen output)."""
+    case files of this folder (and `files`, name -> text); returns the text of
+    the screen output."""
     exe = os.path.abspath(exe)
     shutil.rmtree(scratch, ignore_errors=True)
     os.makedirs(scratch)
     for name in os.listdir(HERE):
         if name.endswith(".in") or name.endswith(".stl"):
             shutil.copy(os.path.join(HERE, name), scratch)
+    for name, text in (files or {}).items():
+        with open(os.path.join(scratch, name), "w") as f:
+            f.write(text)
     cmd = [exe, "-in", script, "-log", "log.liggghts", "-echo", "none"]
     for key, value in variables.items():
         cmd += ["-var", key, str(value)]

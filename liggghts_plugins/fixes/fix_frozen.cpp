@@ -1,0 +1,105 @@
+#include "fixes/fix_frozen.h"
+
+#include "common/argument_reader.h"
+
+#include "atom.h"
+#include "error.h"
+#include "group.h"
+#include "modify.h"
+#include "neighbor.h"
+
+#include <mpi.h>
+
+#include <cstring>
+#include <vector>
+
+namespace bedflow
+{
+
+using namespace LAMMPS_NS;
+
+namespace
+{
+const char* const styleName = "fix bedflow/frozen";
+}
+
+FixFrozen::FixFrozen(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), freezeId_(std::string(id) + "_freeze")
+{
+    ArgumentReader args(lmp, styleName, id, narg, arg, 3);
+    while (!args.done())
+    {
+        const std::string key = args.keyword();
+        if (key == "exclude_pairs")
+            excludePairs_ = args.onOff(key);
+        else
+            args.unknown(key, "exclude_pairs");
+    }
+    if (igroup == 0)
+        args.failMessage("group 'all' cannot be frozen: nothing would move; give the bed's group");
+}
+
+int FixFrozen::setmask()
+{
+    return 0;
+}
+
+void FixFrozen::post_create()
+{
+    for (int i = 0; i < modify->nfix; ++i)
+    {
+        if (std::strcmp(modify->fix[i]->style, "freeze") == 0)
+        {
+            const std::string msg = std::string(styleName) + " (id " + id + "): fix freeze (id " + modify->fix[i]->id +
+                                    ") exists already; LIGGGHTS' granular pair honours only one, so freeze all "
+                                    "restrained particles with one bedflow/frozen on one group";
+            error->all(FLERR, msg.c_str());
+        }
+    }
+    std::vector<std::string> words = {freezeId_, group->names[igroup], "freeze"};
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(&w[0]);
+    modify->add_fix(static_cast<int>(argv.size()), argv.data());
+
+    if (excludePairs_)
+    {
+        std::vector<std::string> ex = {"exclude", "group", group->names[igroup], group->names[igroup]};
+        std::vector<char*> exv;
+        for (std::string& w : ex) exv.push_back(&w[0]);
+        neighbor->modify_params(static_cast<int>(exv.size()), exv.data());
+    }
+}
+
+void FixFrozen::init()
+{
+    for (int f = 0; f < modify->nfix; ++f)
+    {
+        Fix* fix = modify->fix[f];
+        if (!fix->time_integrate) continue;
+        long local = 0, total = 0;
+        for (int i = 0; i < atom->nlocal; ++i)
+            if ((atom->mask[i] & groupbit) && (atom->mask[i] & fix->groupbit)) ++local;
+        MPI_Allreduce(&local, &total, 1, MPI_LONG, MPI_SUM, world);
+        if (total > 0)
+        {
+            const std::string msg = std::string(styleName) + " (id " + id + "): fix " + fix->style + " (id " + fix->id +
+                                    ") integrates " + std::to_string(total) + " frozen particles of group '" +
+                                    group->names[igroup] + "'; give the integrator a group without them "
+                                    "(e.g. group mobile subtract all " + group->names[igroup] + ")";
+            error->all(FLERR, msg.c_str());
+        }
+    }
+}
+
+void FixFrozen::setup(int)
+{
+    // frozen particles never move: no velocity that a contact law or an
+    // output could read
+    for (int i = 0; i < atom->nlocal; ++i)
+    {
+        if (!(atom->mask[i] & groupbit)) continue;
+        atom->v[i][0] = atom->v[i][1] = atom->v[i][2] = 0.0;
+        if (atom->omega) atom->omega[i][0] = atom->omega[i][1] = atom->omega[i][2] = 0.0;
+    }
+}
+
+}  // namespace bedflow
