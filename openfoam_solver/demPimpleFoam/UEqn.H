@@ -1,9 +1,24 @@
-// Momentum predictor
+// Gas momentum, volume averaged (the alpha_f grad p form):
+//   ddt(alpha_f U) + div(alpha_f phi U) - div(alpha_f nu grad U)
+//     = -alpha_f grad p + alpha_f g - Kd (U - U_p)
+// Drag is semi-implicit: -Kd U through fvm::Sp, Kd U_p explicit (zero for a
+// fixed bed). The explicit forces enter as face fluxes (phiForces) so that
+// pressure and forces balance face by face, as in DPMFoam.
+
+if (bed)
+{
+    bed->updateDragCoefficient(alphaf, U, laminarTransport.nu()(), Kd);
+}
+
+const volScalarField alphafNu("alphafNu", alphaf*laminarTransport.nu());
 
 tmp<fvVectorMatrix> tUEqn
 (
-    fvm::ddt(U) + fvm::div(phi, U)
-  + turbulence->divDevReff(U)
+    fvm::ddt(alphaf, U) + fvm::div(alphaPhi, U)
+  - fvm::Sp(fvc::ddt(alphaf) + fvc::div(alphaPhi), U)
+  - fvm::laplacian(alphafNu, U)
+  - fvc::div(alphafNu*dev2(T(fvc::grad(U))))
+  + fvm::Sp(Kd, U)
  ==
     fvOptions(U)
 );
@@ -13,9 +28,19 @@ UEqn.relax();
 
 fvOptions.constrain(UEqn);
 
+volScalarField rAU(1.0/UEqn.A());
+surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
+
+surfaceScalarField phiForces("phiForces", alphaff*rAUf*(g & mesh.Sf()));
+
 if (pimple.momentumPredictor())
 {
-    solve(UEqn == -fvc::grad(p));
+    solve
+    (
+        UEqn
+     ==
+        fvc::reconstruct(phiForces/rAUf - alphaff*fvc::snGrad(p)*mesh.magSf())
+    );
 
     fvOptions.correct(U);
 }

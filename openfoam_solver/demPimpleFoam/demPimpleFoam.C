@@ -5,28 +5,27 @@ Application
     demPimpleFoam
 
 Description
-    Transient PIMPLE solver for the incompressible gas of a CFD-DEM case.
+    Transient PIMPLE solver for the gas of a CFD-DEM case, volume averaged
+    in the alpha_f grad p form (docs/coupling.md):
 
-    This first version solves the single-phase equations (alpha_f = 1):
+        ddt(alpha_f U) + div(alpha_f phi U) - div(alpha_f nu grad U)
+          = -alpha_f grad p + alpha_f g - Kd (U - U_p)
+        ddt(alpha_f) + div(alpha_f U) = 0
 
-        ddt(U) + div(phi, U) - div(nuEff dev2(grad(U)^T)) = -grad(p) + S_U
-        div(U) = 0
-
-    The volume-averaged form with void fraction and particle drag, and the
-    in-process LIGGGHTS coupling, build on this loop (see docs/).
-
-    Required fields:
-        U   | gas velocity [m/s]
-        p   | kinematic pressure, p/rho [m2/s2]; pressures are reported in Pa
-            | by the function objects of the tutorials (times rho)
+    U is the interstitial gas velocity and p the kinematic pressure p/rho
+    (times rhoGas of constant/couplingProperties for Pa). Kd = K_sl/rho_f is
+    the drag coefficient of the particles in each cell. What the gas sees is
+    set in constant/couplingProperties: no particles (alpha_f = 1), or a
+    fixed bed whose void fraction is computed once. The gas is laminar.
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "singlePhaseTransportModel.H"
-#include "turbulentTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "couplingProperties.H"
+#include "fixedBed.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -49,8 +48,6 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
-
-    turbulence->validate();
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -76,8 +73,12 @@ int main(int argc, char *argv[])
             if (pimple.turbCorr())
             {
                 laminarTransport.correct();
-                turbulence->correct();
             }
+        }
+
+        if (bed)
+        {
+            bed->reportForces(U, alphaf, Kd, p);
         }
 
         runTime.write();

@@ -1,12 +1,12 @@
-// Pressure corrector
+// Pressure corrector for the volume-averaged continuity equation
+//   ddt(alpha_f) + div(alpha_f phi) = 0
+// with phi = phiHbyA - alpha_f rAU snGrad(p) |Sf|.
 
-volScalarField rAU(1.0/UEqn.A());
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA
 (
     "phiHbyA",
-    fvc::flux(HbyA)
-  + fvc::interpolate(rAU)*fvc::ddtCorr(U, phi)
+    fvc::flux(HbyA) + alphaff*rAUf*fvc::ddtCorr(U, phi)
 );
 
 if (p.needReference())
@@ -14,19 +14,25 @@ if (p.needReference())
     adjustPhi(phiHbyA, U, p);
 }
 
+phiHbyA += phiForces;
+
 if (pimple.nCorrPISO() <= 1)
 {
     tUEqn.clear();
 }
 
-// Update the pressure BCs to ensure flux consistency
-constrainPressure(p, U, phiHbyA, rAU);
+// Pressure diffusivity alpha_f rAU on faces
+const surfaceScalarField Dp("Dp", alphaff*rAUf);
+
+constrainPressure(p, U, phiHbyA, Dp);
 
 while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
-        fvm::laplacian(rAU, p) == fvc::div(phiHbyA)
+        fvm::laplacian(alphaff*Dp, p)
+     ==
+        fvc::ddt(alphaf) + fvc::div(alphaff*phiHbyA)
     );
 
     pEqn.setReference(pRefCell, pRefValue);
@@ -35,15 +41,15 @@ while (pimple.correctNonOrthogonal())
 
     if (pimple.finalNonOrthogonalIter())
     {
-        phi = phiHbyA - pEqn.flux();
+        phi = phiHbyA - pEqn.flux()/alphaff;
+        alphaPhi = alphaff*phi;
+
+        p.relax();
+
+        U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaff)/rAUf);
+        U.correctBoundaryConditions();
+        fvOptions.correct(U);
     }
 }
 
 #include "continuityErrs.H"
-
-// Explicitly relax pressure for the momentum corrector
-p.relax();
-
-U = HbyA - rAU*fvc::grad(p);
-U.correctBoundaryConditions();
-fvOptions.correct(U);

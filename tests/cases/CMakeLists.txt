@@ -15,3 +15,25 @@ set_tests_properties(case.smoke.channel.np2 PROPERTIES
 add_test(NAME case.setup.errorMessages
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_errors.sh ${CASE_WORK}/setupErrors)
 set_tests_properties(case.setup.errorMessages PROPERTIES LABELS "case" TIMEOUT 120)
+
+# Fixed bed against Ergun's equation and the bed's momentum balance, serial
+# and on 2 ranks (same probes within 1e-8)
+add_test(NAME case.validation.fixedBedErgun.serial
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/fixedBedErgun ${CASE_WORK}/fixedBedErgun/serial)
+add_test(NAME case.validation.fixedBedErgun.np2
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/fixedBedErgun ${CASE_WORK}/fixedBedErgun/np2 -np 2)
+add_test(NAME case.validation.fixedBedErgun.np1VsNp2
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_probes.py
+                 ${CASE_WORK}/fixedBedErgun/serial ${CASE_WORK}/fixedBedErgun/np2 p 1e-8)
+set_tests_properties(case.validation.fixedBedErgun.serial PROPERTIES
+    LABELS "case" FIXTURES_SETUP ergunSerial TIMEOUT 300)
+set_tests_properties(case.validation.fixedBedErgun.np2 PROPERTIES
+    LABELS "case;parallel" FIXTURES_SETUP ergunNp2 TIMEOUT 300)
+set_tests_properties(case.validation.fixedBedErgun.np1VsNp2 PROPERTIES
+    LABELS "case;parallel" FIXTURES_REQUIRED "ergunSerial;ergunNp2" TIMEOUT 60)
+
+add_test(NAME case.coupling.badInput
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling_errors.sh ${CASE_WORK}/couplingErrors)
+set_tests_properties(case.coupling.badInput PROPERTIES LABELS "case" TIMEOUT 300)

@@ -1,0 +1,74 @@
+/*---------------------------------------------------------------------------*\
+  bedflow: CFD-DEM of fines hold-up in packed beds
+-------------------------------------------------------------------------------
+Class
+    Foam::bedflow::couplingProperties
+
+Description
+    The case's coupling settings, read from constant/couplingProperties.
+    Every key is checked; an unknown key or a bad value is a fatal IO error
+    naming the file, the key, the value and what is allowed.
+
+    \verbatim
+    particles       fixedBed;       // none | fixedBed
+    rhoGas          1.2;            // gas density [kg/m3]; p is p/rho
+
+    // with particles other than none:
+    dragLaw         Gidaspow;       // SchillerNaumann | Ergun | WenYu | Gidaspow
+    voidFraction    divided;        // centre | divided
+    alphaMin        0.2;            // floor on alpha_f, in (0, 1)
+    fixedBed                        // a bed that never moves
+    {
+        file        "constant/bed.csv"; // header, then x,y,z,d [m] per line
+    }
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bedflow_couplingProperties_H
+#define bedflow_couplingProperties_H
+
+#include "IOdictionary.H"
+#include "fvMesh.H"
+
+namespace Foam
+{
+namespace bedflow
+{
+
+class couplingProperties
+:
+    public IOdictionary
+{
+public:
+
+    //- What the gas sees: none (alpha_f = 1) or fixedBed
+    word particles;
+
+    //- Drag law name, validated against the coupling core's registry
+    word dragLaw;
+
+    //- Void-fraction model name, validated against the core
+    word voidFraction;
+
+    //- Floor on alpha_f [-]
+    scalar alphaMin;
+
+    //- Gas density [kg/m3]
+    scalar rhoGas;
+
+    //- Fixed-bed particle file
+    fileName fixedBedFile;
+
+    explicit couplingProperties(const fvMesh& mesh);
+
+private:
+
+    //- Fatal error for any key of dict not in allowed
+    static void checkKeys(const dictionary& dict, const wordList& allowed);
+};
+
+} // End namespace bedflow
+} // End namespace Foam
+
+#endif

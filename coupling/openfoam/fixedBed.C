@@ -1,0 +1,197 @@
+#include "fixedBed.H"
+
+#include "bedflow/coupling/drag/DragLaw.hpp"
+#include "bedflow/coupling/voidFraction/SubPoints.hpp"
+
+#include "IFstream.H"
+#include "mathematicalConstants.H"
+#include "fvcGrad.H"
+
+#include <fstream>
+#include <sstream>
+
+Foam::bedflow::fixedBed::fixedBed
+(
+    const fvMesh& mesh,
+    const couplingProperties& props
+)
+:
+    mesh_(mesh),
+    props_(props),
+    drag_(::bedflow::coupling::DragLawRegistry::builtIn().create(props.dragLaw)),
+    cellParticles_(mesh.nCells()),
+    cellShares_(mesh.nCells()),
+    nParticles_(0),
+    nOutside_(0)
+{
+    const fileName& file = props.fixedBedFile;
+    std::ifstream in(file.c_str());
+    if (!in)
+    {
+        FatalErrorInFunction
+            << "Cannot open the fixed-bed file " << file
+            << " (fixedBed/file in " << props.name() << ")" << exit(FatalError);
+    }
+
+    const auto& points =
+        ::bedflow::coupling::subPoints
+        (
+            ::bedflow::coupling::voidFractionModelFromName(props.voidFraction)
+        );
+
+    DynamicList<scalar> diameters;
+    std::string line;
+    label lineNo = 0;
+    label nLocated = 0;
+    scalarList placed;  // per particle: share located on this rank
+    while (std::getline(in, line))
+    {
+        ++lineNo;
+        if (lineNo == 1 || line.empty() || line[0] == '#')
+        {
+            continue;  // header (x,y,z,d)
+        }
+        for (char& c : line) { if (c == ',') c = ' '; }
+        std::istringstream is(line);
+        double x, y, z, d;
+        std::string extra;
+        if (!(is >> x >> y >> z >> d) || (is >> extra) || !(d > 0))
+        {
+            FatalErrorInFunction
+                << file << " line " << lineNo << ": expected four numbers"
+                << " x,y,z,d [m] with d > 0, got '" << line.c_str() << "'"
+                << exit(FatalError);
+        }
+        const label particlei = diameters.size();
+        diameters.append(d);
+        const scalar r = 0.5*d;
+        scalar located = 0;
+        for (const auto& sp : points)
+        {
+            const point pt
+            (
+                x + r*sp.offset[0], y + r*sp.offset[1], z + r*sp.offset[2]
+            );
+            const label celli = mesh.findCell(pt, polyMesh::CELL_TETS);
+            if (celli >= 0)
+            {
+                cellParticles_[celli].append(particlei);
+                cellShares_[celli].append(sp.share);
+                located += sp.share;
+            }
+        }
+        placed.append(located);
+        if (located > 0) ++nLocated;
+    }
+    diameters_.transfer(diameters);
+    nParticles_ = diameters_.size();
+
+    // A particle's shares must be found exactly once over all ranks
+    Pstream::listCombineGather(placed, plusEqOp<scalar>());
+    Pstream::listCombineScatter(placed);
+    scalar lostVolume = 0;
+    forAll(placed, i)
+    {
+        if (placed[i] < 1 - 1e-9)
+        {
+            ++nOutside_;
+            lostVolume += (1 - placed[i])*pow3(diameters_[i]);
+        }
+    }
+
+    Info<< "fixedBed: " << nParticles_ << " particles from " << file
+        << ", void-fraction model " << props.voidFraction
+        << ", drag law " << props.dragLaw << nl;
+    if (nOutside_)
+    {
+        Warning
+            << "fixedBed: " << nOutside_ << " particles lie partly or wholly"
+            << " outside the mesh; their outside volume ("
+            << constant::mathematical::pi/6*lostVolume << " m3) is not counted"
+            << endl;
+    }
+}
+
+
+Foam::bedflow::fixedBed::~fixedBed() = default;
+
+
+Foam::tmp<Foam::volScalarField::Internal>
+Foam::bedflow::fixedBed::solidFraction() const
+{
+    tmp<volScalarField::Internal> talphap
+    (
+        new volScalarField::Internal
+        (
+            IOobject("alphaBed", mesh_.time().timeName(), mesh_),
+            mesh_,
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    scalarField& alphap = talphap.ref().field();
+    const scalarField& V = mesh_.V();
+    forAll(alphap, celli)
+    {
+        scalar vol = 0;
+        forAll(cellParticles_[celli], k)
+        {
+            vol += cellShares_[celli][k]
+                *constant::mathematical::pi/6*pow3(diameters_[cellParticles_[celli][k]]);
+        }
+        alphap[celli] = vol/V[celli];
+    }
+    return talphap;
+}
+
+
+void Foam::bedflow::fixedBed::updateDragCoefficient
+(
+    const volScalarField& alphaf,
+    const volVectorField& U,
+    const volScalarField& nu,
+    volScalarField& Kd
+) const
+{
+    const scalarField& V = mesh_.V();
+    scalarField& K = Kd.primitiveFieldRef();
+    forAll(K, celli)
+    {
+        scalar sum = 0;
+        forAll(cellParticles_[celli], k)
+        {
+            const scalar d = diameters_[cellParticles_[celli][k]];
+            const ::bedflow::coupling::DragInput in
+            {
+                alphaf[celli], mag(U[celli]), d, props_.rhoGas, nu[celli]*props_.rhoGas
+            };
+            sum += cellShares_[celli][k]*alphaf[celli]*drag_->beta(in)
+                  *constant::mathematical::pi/6*pow3(d);
+        }
+        K[celli] = sum/(V[celli]*props_.rhoGas);
+    }
+    Kd.correctBoundaryConditions();
+}
+
+
+void Foam::bedflow::fixedBed::reportForces
+(
+    const volVectorField& U,
+    const volScalarField& alphaf,
+    const volScalarField& Kd,
+    const volScalarField& p
+) const
+{
+    const scalarField& V = mesh_.V();
+    const volVectorField gradp(fvc::grad(p));
+    vector drag(Zero), gradpForce(Zero);
+    forAll(V, celli)
+    {
+        drag += props_.rhoGas*Kd[celli]*U[celli]*V[celli];
+        gradpForce -= props_.rhoGas*(1 - alphaf[celli])*gradp[celli]*V[celli];
+    }
+    reduce(drag, sumOp<vector>());
+    reduce(gradpForce, sumOp<vector>());
+    Info<< "fixedBed: force of the gas on the bed [N]: drag " << drag
+        << " pressure-gradient " << gradpForce
+        << " total " << drag + gradpForce << endl;
+}

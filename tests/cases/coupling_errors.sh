@@ -1,0 +1,35 @@
+#!/bin/bash
+# demPimpleFoam rejects bad constant/couplingProperties with a message that
+# names the file, the key, the value and what is allowed, and exits non-zero.
+#   coupling_errors.sh <scratch folder>
+set -uo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+export BEDFLOW_DIR="$(cd "$here/../.." && pwd)"
+[ -n "${WM_PROJECT_DIR:-}" ] || . "$BEDFLOW_DIR/etc/bashrc"
+work="$1"; rm -rf "$work"; mkdir -p "$work"
+base="$work/base"
+cp -r "$BEDFLOW_DIR/tutorials/validation/fixedBedErgun" "$base"
+(cd "$base" && ./makeLatticeBed && blockMesh > log.blockMesh 2>&1) || exit 1
+
+fails=0
+check() {   # check <name> <sed expression on couplingProperties> <expected text>
+    local c="$work/$1"
+    cp -r "$base" "$c"
+    sed -i "$2" "$c/constant/couplingProperties"
+    if (cd "$c" && demPimpleFoam > log 2>&1); then
+        echo "FAIL $1: demPimpleFoam accepted it"; fails=$((fails+1)); return
+    fi
+    if grep -q -- "$3" "$c/log"; then echo "ok   $1"
+    else echo "FAIL $1: no '$3' in the output:"; tail -n 15 "$c/log"; fails=$((fails+1)); fi
+}
+check unknownKey      's/^alphaMin .*/&\nalphaMax 0.9;/' "Unknown key 'alphaMax' in .*couplingProperties. Allowed keys are: particles, rhoGas, dragLaw, voidFraction, alphaMin, fixedBed"
+check typoDragLaw     's/^dragLaw .*/dragLaw Gidaspov;/' "Unknown drag law type Gidaspov. Valid types are: Ergun, Gidaspow, SchillerNaumann, WenYu"
+check badVoidFraction 's/^voidFraction .*/voidFraction center;/' "Unknown voidFraction type center. Valid types are: centre, divided"
+check badParticles    's/^particles .*/particles moving;/' "Unknown particles type moving"
+check alphaMinRange   's/^alphaMin .*/alphaMin 1.5;/' "alphaMin 1.5 .* must lie in (0, 1)"
+check negativeRho     's/^rhoGas .*/rhoGas -1;/' "rhoGas -1 .* must be > 0"
+check missingBedFile  's|constant/bed.csv|constant/nobed.csv|' "Cannot open the fixed-bed file .*nobed.csv"
+check belowFloor      's/^alphaMin .*/alphaMin 0.5;/' "alpha_f = 0.4764.* below alphaMin 0.5 .* in cell"
+check unknownBedKey   's|file .*|&\n        scale 2;|' "Unknown key 'scale' in .*fixedBed"
+check missingKey      '/^dragLaw/d' "Entry 'dragLaw' not found in dictionary .*couplingProperties"
+[ $fails -eq 0 ]
