@@ -86,15 +86,18 @@ std::map<int, FixAdvisor::TypeSample> FixAdvisor::sampleTypes() const
 {
     const int ntypes = atom->ntypes;
     std::vector<double> minDiameter(ntypes + 1, HUGE_VAL), minMass(ntypes + 1, HUGE_VAL);
+    std::vector<long> count(ntypes + 1, 0), allCount(ntypes + 1, 0);
     for (int i = 0; i < atom->nlocal; ++i)
     {
         const int t = atom->type[i];
+        ++count[t];
         minDiameter[t] = std::min(minDiameter[t], 2.0 * atom->radius[i]);
         minMass[t] = std::min(minMass[t], atom->rmass[i]);
     }
     std::vector<double> allDiameter(ntypes + 1), allMass(ntypes + 1);
     MPI_Allreduce(minDiameter.data(), allDiameter.data(), ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
     MPI_Allreduce(minMass.data(), allMass.data(), ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(count.data(), allCount.data(), ntypes + 1, MPI_LONG, MPI_SUM, world);
     std::map<int, TypeSample> types = expected_;
     for (int t = 1; t <= ntypes; ++t)
     {
@@ -103,6 +106,7 @@ std::map<int, FixAdvisor::TypeSample> FixAdvisor::sampleTypes() const
             TypeSample& s = types[t];
             s.diameter = s.diameter > 0.0 ? std::min(s.diameter, allDiameter[t]) : allDiameter[t];
             s.mass = s.mass > 0.0 ? std::min(s.mass, allMass[t]) : allMass[t];
+            s.count = allCount[t];
         }
     }
     return types;
@@ -224,6 +228,8 @@ void FixAdvisor::setup(int)
             {
                 const int ti = i->first, tj = j->first;
                 if (isFrozen(ti) && isFrozen(tj)) continue;  // never in contact
+                // a lone particle of a type meets no other of its type
+                if (ti == tj && i->second.count < 2 && !expected_.count(ti)) continue;
                 double meff = i->second.mass * j->second.mass / (i->second.mass + j->second.mass);
                 if (isFrozen(ti)) meff = j->second.mass;
                 if (isFrozen(tj)) meff = i->second.mass;

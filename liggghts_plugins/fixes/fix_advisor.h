@@ -49,6 +49,7 @@ private:
     {
         double diameter = 0.0;  //- smallest diameter of the type [m]
         double mass = 0.0;      //- smallest mass of the type [kg]
+        long count = 0;         //- particles of the type present
     };
     struct Law
     {

@@ -4,6 +4,7 @@
 
 # ------------------------------------------------------------------ units
 add_executable(liggghts_plugins_unit_tests
+  unit/time_step_advice_test.cpp
   unit/voigt_law_test.cpp
 )
 target_link_libraries(liggghts_plugins_unit_tests PRIVATE bedflow_dem_kernels GTest::gtest_main)
@@ -113,3 +114,17 @@ bedflow_bad_input(frozen_group_all "fix bedfix all bedflow/frozen"
   --var e=0.5 --expect "fix bedflow/frozen (id bedfix): group 'all' cannot be frozen")
 bedflow_bad_input(frozen_but_integrated "fix bedfix bed bedflow/frozen\nfix nve2 all nve/sphere"
   --var e=0.5 --expect "fix nve/sphere (id nve2) integrates 1 frozen particles of group 'bed'")
+
+# e = 1 conserves kinetic energy: (v_out/v_in)^2 within 0.1 %, i.e. e within 0.05 %
+foreach(partner wall sphere)
+  bedflow_lg_case(voigt_impact_${partner}_e1_energy check_impact.py
+    ARGS --partner ${partner} --e 1.0 --tension on --tol-e 0.0005)
+endforeach()
+
+# voigt against LIGGGHTS' own hooke/stiffness (same K, damping from e):
+# forces to round-off, 64-sphere trajectories within 1e-9 relative
+bedflow_lg_case(voigt_matches_hooke_stiffness check_hooke.py)
+
+# The study's restitution calibration under gravity (tutorial orifice/restitution)
+bedflow_lg_case(drop_restitution_092 check_drop.py
+  ARGS ${PROJECT_SOURCE_DIR}/tutorials/orifice/restitution)

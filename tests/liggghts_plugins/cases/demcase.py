@@ -11,13 +11,14 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def run_liggghts(exe, scratch, script, variables, nprocs=1, expect_failure=False, files=None):
+def run_liggghts(exe, scratch, script, variables, nprocs=1, expect_failure=False, files=None, wipe=True):
     """Runs `exe -in script -var k v ...` in `scratch` (wiped first) with the
     case files of this folder (and `files`, name -> text); returns the text of
     the screen output."""
     exe = os.path.abspath(exe)
-    shutil.rmtree(scratch, ignore_errors=True)
-    os.makedirs(scratch)
+    if wipe:
+        shutil.rmtree(scratch, ignore_errors=True)
+    os.makedirs(scratch, exist_ok=True)
     for name in os.listdir(HERE):
         if name.endswith(".in") or name.endswith(".stl"):
             shutil.copy(os.path.join(HERE, name), scratch)
