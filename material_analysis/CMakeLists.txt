@@ -19,6 +19,10 @@ set(BEDFLOW_MATERIAL_SOURCES
   src/TensileTest.cpp
   src/TensileTestSynth.cpp
   src/SpecimenLaw.cpp
+  src/ShtbRig.cpp
+  src/BarSignal.cpp
+  src/ShtbReduction.cpp
+  src/ShtbSynth.cpp
 )
 
 add_library(bedflow_material SHARED ${BEDFLOW_MATERIAL_SOURCES})

@@ -1,0 +1,37 @@
+// BarSignal: signal operations on uniformly sampled bar-gauge records.
+#pragma once
+
+#include <vector>
+
+namespace bedflow::material {
+
+//- Zero-phase low-pass: 2nd-order Butterworth run forward then backward
+//- (no time shift), ends padded by odd reflection. cutoff and sampling in Hz.
+std::vector<double> zeroPhaseLowPass(const std::vector<double>& x, double cutoff, double sampling);
+
+//- y(t) = x(t - delay) by linear interpolation (delay in samples, any sign);
+//- outside the record the end values are held.
+std::vector<double> delayed(const std::vector<double>& x, double delaySamples);
+
+//- Rayleigh-Love (lateral inertia) approximation of first-mode dispersion:
+//- wavenumber k(omega) = omega / sqrt(c0^2 - (nu r_g omega)^2), r_g = radius/sqrt 2.
+//- Frequencies above the cutoff c0/(nu r_g) do not propagate (set to zero).
+struct LoveDispersion {
+    double waveSpeed;    //- c0 [m/s]
+    double poissonRatio; //- nu [-]
+    double radius;       //- bar radius [m]
+};
+
+//- Propagate a wave recorded at one place by `distance` [m] (> 0: forward,
+//- with dispersion; < 0: backward, undoing it), sampled every dt [s].
+std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
+                              const LoveDispersion& bar);
+
+//- First sample where |x - baseline| exceeds `fraction` of its peak, moved
+//- back to where the rise starts (linear extrapolation of the 10-50 % rise).
+std::size_t pulseStart(const std::vector<double>& x, double fraction = 0.1);
+
+//- Mean of x[0, n).
+double meanOf(const std::vector<double>& x, std::size_t n);
+
+} // namespace bedflow::material

@@ -1,0 +1,108 @@
+#include "bedflow/material/BarSignal.hpp"
+
+#include <unsupported/Eigen/FFT>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+namespace bedflow::material {
+namespace {
+
+void biquad(std::vector<double>& y, const double b[3], const double a[3]) {
+    double x1 = y.front(), x2 = y.front(), y1 = y.front(), y2 = y.front();
+    for (double& v : y) {
+        const double x0 = v;
+        const double out = b[0] * x0 + b[1] * x1 + b[2] * x2 - a[1] * y1 - a[2] * y2;
+        x2 = x1; x1 = x0; y2 = y1; y1 = out;
+        v = out;
+    }
+}
+
+} // namespace
+
+std::vector<double> zeroPhaseLowPass(const std::vector<double>& x, double cutoff, double sampling) {
+    if (x.size() < 4 || !(cutoff > 0) || cutoff >= 0.5 * sampling) return x;
+    // Bilinear-transform Butterworth, 2nd order.
+    const double k = std::tan(M_PI * cutoff / sampling);
+    const double q = std::sqrt(2.0);
+    const double norm = 1.0 / (1.0 + q * k + k * k);
+    const double b[3] = {k * k * norm, 2 * k * k * norm, k * k * norm};
+    const double a[3] = {1.0, 2 * (k * k - 1) * norm, (1 - q * k + k * k) * norm};
+    const std::size_t pad = std::min<std::size_t>(x.size() - 1, static_cast<std::size_t>(3 * sampling / cutoff) + 10);
+    std::vector<double> y;
+    y.reserve(x.size() + 2 * pad);
+    for (std::size_t i = pad; i >= 1; --i) y.push_back(2 * x.front() - x[i]);
+    y.insert(y.end(), x.begin(), x.end());
+    for (std::size_t i = 1; i <= pad; ++i) y.push_back(2 * x.back() - x[x.size() - 1 - i]);
+    biquad(y, b, a);
+    std::reverse(y.begin(), y.end());
+    biquad(y, b, a);
+    std::reverse(y.begin(), y.end());
+    return std::vector<double>(y.begin() + pad, y.begin() + pad + x.size());
+}
+
+std::vector<double> delayed(const std::vector<double>& x, double d) {
+    const std::size_t n = x.size();
+    std::vector<double> y(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double s = static_cast<double>(i) - d;
+        if (s <= 0) { y[i] = x.front(); continue; }
+        if (s >= n - 1) { y[i] = x.back(); continue; }
+        const std::size_t k = static_cast<std::size_t>(s);
+        const double t = s - k;
+        y[i] = (1 - t) * x[k] + t * x[k + 1];
+    }
+    return y;
+}
+
+std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
+                              const LoveDispersion& bar) {
+    std::size_t n = 1;
+    while (n < 2 * x.size()) n *= 2;
+    // Pad with the end value held then tapered to zero, to limit wrap-around.
+    std::vector<double> padded(n, 0.0);
+    std::copy(x.begin(), x.end(), padded.begin());
+    Eigen::FFT<double> fft;
+    std::vector<std::complex<double>> spectrum;
+    fft.fwd(spectrum, padded);
+    const double rg = bar.radius / std::sqrt(2.0);
+    const double beta = bar.poissonRatio * rg;
+    for (std::size_t k = 0; k < n; ++k) {
+        const double f = (k <= n / 2 ? static_cast<double>(k) : static_cast<double>(k) - n) / (n * dt);
+        const double w = 2 * M_PI * f;
+        const double disc = bar.waveSpeed * bar.waveSpeed - beta * beta * w * w;
+        if (disc <= 0) { spectrum[k] = 0.0; continue; }
+        const double wavenumber = w / std::sqrt(disc);
+        spectrum[k] *= std::polar(1.0, -wavenumber * distance);
+    }
+    std::vector<double> out;
+    fft.inv(out, spectrum);
+    out.resize(x.size());
+    return out;
+}
+
+double meanOf(const std::vector<double>& x, std::size_t n) {
+    n = std::min(n, x.size());
+    if (n == 0) return 0.0;
+    double s = 0;
+    for (std::size_t i = 0; i < n; ++i) s += x[i];
+    return s / n;
+}
+
+std::size_t pulseStart(const std::vector<double>& x, double fraction) {
+    double peak = 0;
+    for (double v : x) peak = std::max(peak, std::abs(v));
+    if (!(peak > 0)) return 0;
+    std::size_t i10 = 0, i50 = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (std::abs(x[i]) >= fraction * peak) { i10 = i; break; }
+    for (std::size_t i = i10; i < x.size(); ++i)
+        if (std::abs(x[i]) >= 0.5 * peak) { i50 = i; break; }
+    // Extrapolate the rise between the two crossings back to zero.
+    const double rise = static_cast<double>(i50 - i10);
+    const double back = rise * fraction / (0.5 - fraction);
+    return i10 > back ? static_cast<std::size_t>(i10 - back) : 0;
+}
+
+} // namespace bedflow::material
