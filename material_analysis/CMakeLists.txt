@@ -38,6 +38,7 @@ set(MATERIAL_ANALYSIS_APP_SOURCES
   app/JcFitCommand.cpp
   app/TensileCommand.cpp
   app/SynthCommand.cpp
+  app/ShtbCommand.cpp
   app/Stubs.cpp
 )
 add_executable(material-analysis ${MATERIAL_ANALYSIS_APP_SOURCES})

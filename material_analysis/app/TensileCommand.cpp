@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -21,6 +22,7 @@ struct TensileSettings {
     std::string strainColumn = "engineering_strain", stressColumn = "engineering_stress_MPa";
     double modulus = 0; //- [MPa], 0 = estimate
     double minStrain = -1; //- drop rows below this engineering strain (SHTB ring-up) [-]
+    bool upToMaxStrain = false; //- drop rows after the largest strain (SHTB unloading)
     TensileTestOptions options;
 };
 
@@ -29,7 +31,12 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 void run(TensileSettings& s) {
     const CsvTable t = CsvTable::read(s.curve, {s.strainColumn, s.stressColumn});
     std::vector<double> e, sig;
-    for (std::size_t k = 0; k < t.rows(); ++k)
+    std::size_t end = t.rows();
+    if (s.upToMaxStrain) {
+        const auto& x = t.column(s.strainColumn);
+        end = static_cast<std::size_t>(std::max_element(x.begin(), x.end()) - x.begin()) + 1;
+    }
+    for (std::size_t k = 0; k < end; ++k)
         if (t.column(s.strainColumn)[k] >= s.minStrain) {
             e.push_back(t.column(s.strainColumn)[k]);
             sig.push_back(t.column(s.stressColumn)[k]);
@@ -96,6 +103,7 @@ void addTensile(CLI::App& app) {
     sub->add_option("--stress-column", s->stressColumn, "column of engineering stress [MPa]");
     sub->add_option("--modulus", s->modulus, "Young's modulus [MPa] (default: estimated)");
     sub->add_option("--min-strain", s->minStrain, "ignore rows below this engineering strain [-]");
+    sub->add_flag("--up-to-max-strain", s->upToMaxStrain, "ignore rows after the largest strain (SHTB unloading)");
     sub->add_option("--energy-at", s->options.energyStrains, "engineering strains for W_s [-]")->delimiter(',');
     sub->add_option("--out", s->out, "properties JSON (default: standard output)");
     sub->add_option("--true-out", s->trueOut, "CSV true_strain,true_stress_MPa,plastic_strain,work_hardening_rate_MPa");

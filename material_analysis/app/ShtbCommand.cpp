@@ -1,0 +1,170 @@
+// shtb: reduce split Hopkinson tensile bar gauge records; synth shtb: make them.
+#include "Commands.hpp"
+
+#include "bedflow/material/CsvTable.hpp"
+#include "bedflow/material/InputError.hpp"
+#include "bedflow/material/ShtbReduction.hpp"
+#include "bedflow/material/ShtbSynth.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace bedflow::material::cli {
+namespace {
+
+struct ShtbSettings {
+    std::string record, rig, out, summary, signal = "strain", convention = "signed", plot;
+    bool dispersionCorrection = false;
+    ShtbReductionOptions options;
+};
+
+void runShtb(ShtbSettings& s) {
+    const ShtbRig rig = ShtbRig::read(s.rig);
+    const auto st = rig.stations(s.rig);
+    if (!(s.options.lowPassCutoff >= 0))
+        throw InputError::atKey("shtb (command line)", "--low-pass", std::to_string(s.options.lowPassCutoff),
+                                "a cutoff frequency >= 0 in Hz (0 = no filter)");
+    if (!(s.options.equilibriumThreshold > 0))
+        throw InputError::atKey("shtb (command line)", "--equilibrium-threshold",
+                                std::to_string(s.options.equilibriumThreshold), "a fraction > 0");
+    if (s.signal == "voltage" && !rig.bridge)
+        throw InputError(s.rig + ": missing key 'bridge' needed for --signal voltage; allowed: "
+                         "{\"type\": quarter|half|full, \"gauge_factor\", \"gain\", \"excitation_V\"}");
+    const CsvTable t = CsvTable::read(s.record, {"time_s", st.far->name, st.near->name, st.output->name});
+    t.requireStrictlyIncreasing("time_s");
+    std::map<std::string, std::vector<double>> strains;
+    for (const StrainGauge* g : {st.far, st.near, st.output}) {
+        std::vector<double> x = t.column(g->name);
+        if (s.signal == "voltage")
+            for (double& v : x) v = rig.bridge->strain(v);
+        strains[g->name] = std::move(x);
+    }
+    s.options.dispersionCorrection = s.dispersionCorrection;
+    s.options.convention = s.convention == "study" ? SignConvention::StudyMagnitude : SignConvention::Signed;
+    const ShtbReductionResult r = reduceShtb(rig, t.column("time_s"), strains, s.options, s.record);
+
+    const bool study = s.options.convention == SignConvention::StudyMagnitude;
+    std::vector<std::string> comments{
+        "made by material-analysis shtb from " + s.record + " with rig " + s.rig,
+        "convention: bar strains signed, tension positive" +
+            std::string(study ? "; reflected_strain reported as a magnitude (the study's form, = -eps_R)" : ""),
+        "c = " + std::to_string(r.waveSpeed) + " m/s (" + r.waveSpeedSource + ")",
+        "engineering_strain = integral of strain_rate_per_s = (c/l)(eps_I - eps_R - eps_T)",
+        "engineering_strain_1wave = integral of strain_rate_1wave_per_s = -(2c/l) eps_R",
+        "stress_back_face_MPa = E A eps_T / A0; stress_front_face_MPa = E A (eps_I + eps_R) / A0; "
+        "stress_mean_MPa = E A (eps_I + eps_R + eps_T) / (2 A0)",
+        "equilibrium_ratio = front/back face force (low-passed); 0 where the back-face force is below 10 % of its peak",
+        std::string("dispersion correction: ") + (s.dispersionCorrection ? "Rayleigh-Love" : "off") +
+            "; low-pass " + std::to_string(s.options.lowPassCutoff) + " Hz (zero-phase)"};
+    writeCsv(s.out, comments,
+             {"time_s", "engineering_strain", "engineering_strain_1wave", "strain_rate_per_s", "strain_rate_1wave_per_s",
+              "stress_back_face_MPa", "stress_front_face_MPa", "stress_mean_MPa", "equilibrium_ratio",
+              "incident_strain", "reflected_strain", "transmitted_strain"},
+             {&r.time, &r.strain, &r.strain1Wave, &r.strainRate, &r.strainRate1Wave, &r.stressBack, &r.stressFront,
+              &r.stressMean, &r.equilibriumRatio, &r.incident, &r.reflected, &r.transmitted});
+
+    nlohmann::json j;
+    j["record"] = s.record;
+    j["rig"] = s.rig;
+    j["wave_speed_m_per_s"] = r.waveSpeed;
+    j["wave_speed_source"] = r.waveSpeedSource;
+    j["mean_plastic_strain_rate_per_s"] = std::isfinite(r.meanPlasticStrainRate) ? nlohmann::json(r.meanPlasticStrainRate) : nlohmann::json();
+    j["mean_plastic_strain_rate_between"] = {s.options.plasticRateFrom, s.options.plasticRateTo};
+    j["equilibrium_mean_deviation"] = r.equilibriumMeanDeviation;
+    j["equilibrium_max_deviation"] = r.equilibriumMaxDeviation;
+    j["equilibrium_threshold"] = s.options.equilibriumThreshold;
+    j["equilibrated"] = r.equilibrated;
+    j["gauge_offsets"] = r.gaugeOffset;
+    j["gauge_time_shifts_s"] = r.gaugeShift;
+    j["gauge_detected_arrivals_s"] = r.gaugeArrival;
+    j["max_engineering_strain"] = r.strain.empty() ? 0.0 : *std::max_element(r.strain.begin(), r.strain.end());
+    j["warnings"] = r.warnings;
+    if (!s.summary.empty()) {
+        std::ofstream out(s.summary);
+        if (!out) throw InputError(s.summary + ": cannot open the file for writing (--summary)");
+        out << j.dump(2) << '\n';
+    }
+    for (const auto& w : r.warnings) std::cerr << "material-analysis shtb: warning: " << w << '\n';
+    std::cout << "shtb: wrote " << s.out << " (" << r.time.size() << " rows); mean plastic strain rate "
+              << r.meanPlasticStrainRate << " 1/s; equilibrium mean |1 - front/back| " << r.equilibriumMeanDeviation
+              << (r.equilibrated ? " (equilibrated)" : " (NOT equilibrated)") << '\n';
+    if (!s.plot.empty())
+        plotPng(s.plot, "SHTB " + s.record, "engineering strain [-]", "engineering stress [MPa]",
+                {{"back face E A eT/A0", r.strain, r.stressBack, false},
+                 {"front face E A (eI+eR)/A0", r.strain, r.stressFront, false}});
+}
+
+struct ShtbSynthSettings {
+    std::string law, rig, out, truth;
+    bool noDispersion = false;
+    ShtbSynthOptions options;
+};
+
+void runShtbSynth(ShtbSynthSettings& s) {
+    const ShtbRig rig = ShtbRig::read(s.rig);
+    const SpecimenLaw law = SpecimenLaw::read(s.law);
+    law.reference.homologous(s.options.temperature);
+    const std::string where = "synth shtb (command line)";
+    if (!(s.options.impactSpeed > 0))
+        throw InputError::atKey(where, "--impact-speed", std::to_string(s.options.impactSpeed), "a speed > 0 (m/s)");
+    if (!(s.options.noise >= 0) || !(s.options.offset >= 0))
+        throw InputError::atKey(where, "--noise/--offset", std::to_string(s.options.noise), "fractions >= 0");
+    if (!(s.options.specimenMassFactor > 0))
+        throw InputError::atKey(where, "--specimen-mass-factor", std::to_string(s.options.specimenMassFactor), "a factor > 0");
+    s.options.dispersion = !s.noDispersion;
+    const SyntheticShtbRecord rec = synthesizeShtb(rig, law, s.options);
+    const auto st = rig.stations(s.rig);
+    std::vector<std::string> comments = rec.provenance;
+    comments.push_back("law file: " + s.law + "; rig file: " + s.rig);
+    writeCsv(s.out, comments, {"time_s", st.far->name, st.near->name, st.output->name},
+             {&rec.time, &rec.gauges.at(st.far->name), &rec.gauges.at(st.near->name), &rec.gauges.at(st.output->name)});
+    if (!s.truth.empty())
+        writeCsv(s.truth, {"what the simulated specimen did (not a measurement): time since impact, strain between the faces, back-face stress"},
+                 {"time_s", "engineering_strain", "stress_back_face_MPa", "strain_rate_per_s"},
+                 {&rec.truthTime, &rec.truthStrain, &rec.truthStressBack, &rec.truthStrainRate});
+    std::cout << "synth shtb: wrote " << s.out << " (" << rec.time.size() << " samples)\n";
+}
+
+} // namespace
+
+void addShtb(CLI::App& app) {
+    auto s = std::make_shared<ShtbSettings>();
+    CLI::App* sub = app.add_subcommand("shtb", "Reduce split Hopkinson tensile bar gauge records");
+    sub->add_option("--record", s->record, "CSV: time_s and one column per rig gauge")->required();
+    sub->add_option("--rig", s->rig, "rig JSON (see ShtbRig.hpp)")->required();
+    sub->add_option("--out", s->out, "CSV of strain, strain rate, stresses, equilibrium")->required();
+    sub->add_option("--summary", s->summary, "JSON: mean plastic strain rate, equilibrium, offsets, warnings");
+    sub->add_option("--signal", s->signal, "strain (signed, tension positive) or voltage (bridge in the rig file)")
+        ->check(CLI::IsMember({"strain", "voltage"}));
+    sub->add_option("--low-pass", s->options.lowPassCutoff, "zero-phase low-pass cutoff [Hz], 0 = off");
+    sub->add_flag("--dispersion-correction", s->dispersionCorrection, "Rayleigh-Love first-mode dispersion correction");
+    sub->add_option("--convention", s->convention, "signed (default) or study (reflected wave as a magnitude)")
+        ->check(CLI::IsMember({"signed", "study"}));
+    sub->add_option("--equilibrium-threshold", s->options.equilibriumThreshold, "mean |1 - front/back| allowed [-]");
+    sub->add_option("--plot", s->plot, "draw stress-strain into this PNG (needs gnuplot)");
+    sub->callback([s]() { runShtb(*s); });
+}
+
+void addShtbSynth(CLI::App& synth) {
+    auto s = std::make_shared<ShtbSynthSettings>();
+    CLI::App* sub = synth.add_subcommand("shtb", "Gauge records of a split Hopkinson tensile bar test");
+    sub->add_option("--law", s->law, "law JSON")->required();
+    sub->add_option("--rig", s->rig, "rig JSON (with striker and bar lengths)")->required();
+    sub->add_option("--temperature", s->options.temperature, "test temperature [K]")->required();
+    sub->add_option("--out", s->out, "record CSV")->required();
+    sub->add_option("--truth", s->truth, "CSV of what the simulated specimen did");
+    sub->add_option("--impact-speed", s->options.impactSpeed, "striker speed [m/s]");
+    sub->add_option("--noise", s->options.noise, "Gaussian noise sd relative to each gauge's peak [-]");
+    sub->add_option("--offset", s->options.offset, "zero offset relative to each gauge's peak [-]");
+    sub->add_flag("--no-dispersion", s->noDispersion, "non-dispersive bars");
+    sub->add_option("--specimen-mass-factor", s->options.specimenMassFactor, "multiply the specimen mass (unequilibrated tests)");
+    sub->add_option("--seed", s->options.seed, "random seed");
+    sub->add_flag("--voltages", s->options.voltages, "write bridge volts (rig needs a bridge)");
+    sub->callback([s]() { runShtbSynth(*s); });
+}
+
+} // namespace bedflow::material::cli
