@@ -23,6 +23,10 @@ set(BEDFLOW_MATERIAL_SOURCES
   src/BarSignal.cpp
   src/ShtbReduction.cpp
   src/ShtbSynth.cpp
+  src/Sensitivity.cpp
+  src/GrayImage.cpp
+  src/DimpleAnalysis.cpp
+  src/DimpleImageSynth.cpp
 )
 
 add_library(bedflow_material SHARED ${BEDFLOW_MATERIAL_SOURCES})
@@ -39,7 +43,8 @@ set(MATERIAL_ANALYSIS_APP_SOURCES
   app/TensileCommand.cpp
   app/SynthCommand.cpp
   app/ShtbCommand.cpp
-  app/Stubs.cpp
+  app/SensitivityCommand.cpp
+  app/DimplesCommand.cpp
 )
 add_executable(material-analysis ${MATERIAL_ANALYSIS_APP_SOURCES})
 target_link_libraries(material-analysis PRIVATE bedflow_material CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

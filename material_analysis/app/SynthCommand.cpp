@@ -45,6 +45,7 @@ void runQuasiStatic(QuasiStaticSettings& s) {
 } // namespace
 
 void addShtbSynth(CLI::App& synth);
+void addDimpleSynth(CLI::App& synth);
 
 void addSynth(CLI::App& app) {
     CLI::App* synth = app.add_subcommand("synth", "Synthetic records from a known law");
@@ -62,6 +63,7 @@ void addSynth(CLI::App& app) {
     qs->add_option("--seed", s->options.seed, "random seed");
     qs->callback([s]() { runQuasiStatic(*s); });
     addShtbSynth(*synth);
+    addDimpleSynth(*synth);
 }
 
 } // namespace bedflow::material::cli

@@ -7,6 +7,7 @@ add_executable(material_analysis_unit_tests
   TensileTestTest.cpp
   CsvTableTest.cpp
   ShtbTest.cpp
+  SensitivityAndDimplesTest.cpp
 )
 target_link_libraries(material_analysis_unit_tests PRIVATE bedflow_material GTest::gtest_main)
 gtest_discover_tests(material_analysis_unit_tests
