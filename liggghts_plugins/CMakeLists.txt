@@ -45,9 +45,14 @@ target_include_directories(bedflow_dem_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_
 add_library(bedflow_liggghts SHARED
   advisor/contact_law_listener.cpp
   common/argument_reader.cpp
+  common/csv_file.cpp
   contact/normal_model_voigt.cpp
   fixes/fix_advisor.cpp
   fixes/fix_frozen.cpp
+  fixes/fix_holdup.cpp
+  fixes/fix_inject.cpp
+  fixes/fix_mass_balance.cpp
+  fixes/fix_sensor_planes.cpp
   registration/liggghts_private_access.cpp
   registration/style_table.cpp
 )

@@ -1,5 +1,5 @@
-// A fix that inserts particles at a known speed (bedflow/inject), so that
-// the time-step advisor can count that speed as an impact speed.
+// A fix that inserts particles (bedflow/inject): its speed is counted by the
+// time-step advisor as an impact speed, its totals by the mass balance.
 #ifndef BEDFLOW_INJECTION_SOURCE_H
 #define BEDFLOW_INJECTION_SOURCE_H
 
@@ -12,6 +12,10 @@ public:
     virtual ~InjectionSource() = default;
     //- Speed [m/s] given to injected particles.
     virtual double injectionSpeed() const = 0;
+    //- Particles injected so far (all ranks).
+    virtual long injectedCount() const = 0;
+    //- Mass injected so far [kg] (all ranks).
+    virtual double injectedMass() const = 0;
 };
 
 }  // namespace bedflow

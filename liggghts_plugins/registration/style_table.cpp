@@ -13,6 +13,10 @@
 #include "contact/normal_model_voigt.h"
 #include "fixes/fix_advisor.h"
 #include "fixes/fix_frozen.h"
+#include "fixes/fix_holdup.h"
+#include "fixes/fix_inject.h"
+#include "fixes/fix_mass_balance.h"
+#include "fixes/fix_sensor_planes.h"
 
 #include "comm.h"
 #include "error.h"
@@ -109,6 +113,10 @@ const StyleRow styleTable[] = {
     granularRow<VOIGT, TANGENTIAL_NO_HISTORY>("model voigt tangential no_history"),
     {StyleFamily::Fix, "bedflow/advisor", &addFix<FixAdvisor>, 0},
     {StyleFamily::Fix, "bedflow/frozen", &addFix<FixFrozen>, 0},
+    {StyleFamily::Fix, "bedflow/inject", &addFix<FixInject>, 0},
+    {StyleFamily::Fix, "bedflow/holdup", &addFix<FixHoldup>, 0},
+    {StyleFamily::Fix, "bedflow/massbalance", &addFix<FixMassBalance>, 0},
+    {StyleFamily::Fix, "bedflow/sensors", &addFix<FixSensorPlanes>, 0},
 };
 
 //- Normal models of the table (the ones whose unregistered combinations we refuse).

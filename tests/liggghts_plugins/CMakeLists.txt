@@ -128,3 +128,40 @@ bedflow_lg_case(voigt_matches_hooke_stiffness check_hooke.py)
 # The study's restitution calibration under gravity (tutorial orifice/restitution)
 bedflow_lg_case(drop_restitution_092 check_drop.py
   ARGS ${PROJECT_SOURCE_DIR}/tutorials/orifice/restitution)
+
+# Measurements: known placements give the exact hold-up (total and void
+# basis); sensor-plane times of free falls; injection at a count rate or a
+# mass flow, continuous or in batches, within one particle of rate x time,
+# with an exact mass balance and hold-up checked against the positions.
+bedflow_lg_case(holdup_known_placements check_placements.py)
+bedflow_lg_case(sensor_planes_free_fall check_sensors.py)
+bedflow_lg_case(inject_count_continuous check_inject.py ARGS --kind count_rate --rate 3000)
+bedflow_lg_case(inject_count_batches check_inject.py ARGS --kind count_rate --rate 3000 --every 0.02)
+bedflow_lg_case(inject_mass_continuous check_inject.py ARGS --kind mass_rate --rate 5e-4)
+bedflow_lg_case(inject_mass_batches check_inject.py ARGS --kind mass_rate --rate 5e-4 --every 0.025)
+
+# 1 vs 2 MPI ranks: identical injection and trajectories; the same porosity of a pour
+bedflow_lg_case(ranks_1v2_injection_trajectories check_ranks.py PARALLEL ARGS --case inject)
+bedflow_lg_case(ranks_1v2_pour_porosity check_ranks.py PARALLEL ARGS --case pour)
+
+# Bad inputs of the measurement and injection fixes
+bedflow_bad_input(holdup_bands_reversed "fix h fines bedflow/holdup bands 2 0 0.02 0.01 every 10 file h.csv"
+  --var e=0.5 --expect "fix bedflow/holdup (id h): keyword 'bands (edge 2)' has value '0.01'"
+  --expect "band edges in increasing order")
+bedflow_bad_input(holdup_void_without_bed "fix h fines bedflow/holdup bands 1 0 0.02 basis void every 10 file h.csv"
+  --var e=0.5 --expect "basis void needs keyword 'bed'")
+bedflow_bad_input(holdup_missing_every "fix h fines bedflow/holdup bands 1 0 0.02 file h.csv"
+  --var e=0.5 --expect "keyword 'every' is required")
+bedflow_bad_input(inject_no_seed "region r block 0 0.001 0 0.001 0.004 0.005 units box\nfix i fines bedflow/inject region r type 1 density 1369 count_rate 10 diameters 1 0.0004 1 velocity 0 0 -1"
+  --var e=0.5 --expect "fix bedflow/inject (id i): keyword 'seed' is required")
+bedflow_bad_input(inject_negative_rate "region r block 0 0.001 0 0.001 0.004 0.005 units box\nfix i fines bedflow/inject region r count_rate -10"
+  --var e=0.5 --expect "keyword 'count_rate' has value '-10'" --expect "allowed: a number > 0")
+bedflow_bad_input(inject_unknown_region "fix i fines bedflow/inject region nowhere"
+  --var e=0.5 --expect "keyword 'region' has value 'nowhere'" --expect "allowed: the id of a defined region")
+bedflow_bad_input(inject_flux_without_area "region r block 0 0.001 0 0.001 0.004 0.005 units box\nfix i fines bedflow/inject region r type 1 density 1369 seed 3 mass_flux 0.06 diameters 1 0.0004 1 velocity 0 0 -1"
+  --var e=0.5 --expect "mass_flux needs keyword 'area'")
+bedflow_bad_input(sensors_planes_reversed "fix s fines bedflow/sensors upper 0.01 lower 0.02 file s.csv"
+  --var e=0.5 --expect "fix bedflow/sensors (id s): keyword 'lower' has value '0.02'"
+  --expect "allowed: a height below the upper plane")
+bedflow_bad_input(massbalance_outlet_side "fix m fines bedflow/massbalance every 10 file m.csv outlet sideways 0"
+  --var e=0.5 --expect "keyword 'outlet' has value 'sideways'" --expect "allowed: above|below")

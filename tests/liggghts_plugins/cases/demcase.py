@@ -82,3 +82,14 @@ def impact_exact(K, e, meff, tension):
 
 def sphere_mass(d, rho):
     return rho * math.pi / 6.0 * d ** 3
+
+
+def read_table_csv(path):
+    """Numeric rows of a CSV file with a header line."""
+    rows = []
+    with open(path) as f:
+        next(f)
+        for line in f:
+            if line.strip():
+                rows.append([float(x) for x in line.split(",")])
+    return rows

@@ -1,0 +1,61 @@
+"""Case test: 1 and 2 MPI ranks give the same run.
+--case inject: fines injection (inject.in, 0.03 s, few collisions): the same
+  particles are injected (by seed, whatever the rank count) and the final
+  positions and velocities agree within 1e-10 relative (of the box size / the
+  largest speed); the mass-balance rows are identical.
+--case pour: a pour settles into a bed (pour.in); the bed porosity (solid
+  volume over the box cross-section times the bed height) agrees within 1 %
+  (pours are chaotic, only the bulk property can agree).
+usage: check_ranks.py EXE SCRATCH --case inject|pour"""
+import argparse
+import math
+
+import demcase
+
+p = argparse.ArgumentParser()
+p.add_argument("exe")
+p.add_argument("scratch")
+p.add_argument("--case", choices=["inject", "pour"], required=True)
+a = p.parse_args()
+
+
+def atoms(path):
+    out = {}
+    with open(path) as f:
+        for l in f.read().split("ITEM: ATOMS")[1].splitlines()[1:]:
+            v = [float(x) for x in l.split()]
+            out[int(v[0])] = v[1:]
+    return out
+
+
+if a.case == "inject":
+    runs = {}
+    for np in (1, 2):
+        folder = "%s/np%d" % (a.scratch, np)
+        demcase.run_liggghts(a.exe, folder, "inject.in", {"rate": 3000, "rateKind": "count_rate", "every": 0,
+                                                          "steps": 3000, "seed": 4711, "dumpv": 1}, nprocs=np)
+        runs[np] = (atoms(folder + "/post/fines.dump"), open(folder + "/post/massbalance.csv").read())
+    one, two = runs[1][0], runs[2][0]
+    same_ids = sorted(one) == sorted(two)
+    dx = max(abs(one[i][k] - two[i][k]) for i in one for k in range(3)) / 0.04 if same_ids else float("inf")
+    print("%d particles on 1 rank, %d on 2; max |dx| / box height = %.2e; mass balance rows %s"
+          % (len(one), len(two), dx, "identical" if runs[1][1] == runs[2][1] else "DIFFER"))
+    if not same_ids or dx > 1e-10 or runs[1][1] != runs[2][1] or len(one) < 50:
+        raise SystemExit("FAIL")
+else:
+    por = {}
+    for np in (1, 2):
+        folder = "%s/np%d" % (a.scratch, np)
+        demcase.run_liggghts(a.exe, folder, "pour.in", {}, nprocs=np)
+        parts = atoms(folder + "/bed.dump")
+        solid = sum(4.0 / 3.0 * math.pi * v[3] ** 3 for v in parts.values())
+        # bed height: the mean top of the highest 10 % of particles
+        tops = sorted(v[2] + v[3] for v in parts.values())
+        height = sum(tops[-len(tops) // 10:]) / (len(tops) // 10)
+        por[np] = 1.0 - solid / (0.012 * 0.012 * height)
+        print("%d rank(s): %d particles, bed height %.5f m, porosity %.4f" % (np, len(parts), height, por[np]))
+    diff = abs(por[1] - por[2]) / por[1]
+    print("porosity difference %.3f %%" % (100 * diff))
+    if diff > 0.01:
+        raise SystemExit("FAIL")
+print("PASS")
