@@ -47,6 +47,7 @@ add_library(bedflow_liggghts SHARED
   common/argument_reader.cpp
   common/csv_file.cpp
   contact/normal_model_voigt.cpp
+  contact/rolling_model_contact_circle.cpp
   fixes/fix_advisor.cpp
   fixes/fix_frozen.cpp
   fixes/fix_holdup.cpp

@@ -11,6 +11,7 @@
 #include "registration/liggghts_private_access.h"
 
 #include "contact/normal_model_voigt.h"
+#include "contact/rolling_model_contact_circle.h"
 #include "fixes/fix_advisor.h"
 #include "fixes/fix_frozen.h"
 #include "fixes/fix_holdup.h"
@@ -46,6 +47,7 @@ using LAMMPS_NS::LAMMPS;
 enum class StyleFamily
 {
     NormalModel,          //- keyword after `model`
+    RollingModel,         //- keyword after `rolling_friction`
     GranularCombination,  //- a compiled pair_style gran / fix wall/gran variant
     Fix,                  //- a fix style
     Compute               //- a compute style
@@ -65,6 +67,12 @@ template<int Id>
 void addNormalModel(LAMMPS*, const StyleRow& row)
 {
     ContactModels::Factory::instance().addNormalModel(row.keyword, Id);
+}
+
+template<int Id>
+void addRollingModel(LAMMPS*, const StyleRow& row)
+{
+    ContactModels::Factory::instance().addRollingModel(row.keyword, Id);
 }
 
 template<class Style>
@@ -109,8 +117,11 @@ constexpr StyleRow granularRow(const char* keyword)
 
 const StyleRow styleTable[] = {
     {StyleFamily::NormalModel, "voigt", &addNormalModel<VOIGT>, 0},
+    {StyleFamily::RollingModel, "contact_circle", &addRollingModel<ROLLING_CONTACT_CIRCLE>, 0},
     granularRow<VOIGT, TANGENTIAL_HISTORY>("model voigt tangential history"),
     granularRow<VOIGT, TANGENTIAL_NO_HISTORY>("model voigt tangential no_history"),
+    granularRow<VOIGT, TANGENTIAL_HISTORY, COHESION_OFF, ROLLING_CONTACT_CIRCLE>(
+        "model voigt tangential history rolling_friction contact_circle"),
     {StyleFamily::Fix, "bedflow/advisor", &addFix<FixAdvisor>, 0},
     {StyleFamily::Fix, "bedflow/frozen", &addFix<FixFrozen>, 0},
     {StyleFamily::Fix, "bedflow/inject", &addFix<FixInject>, 0},
@@ -147,6 +158,7 @@ const ModelName rollingNames[] = {
 #define ROLLING_MODEL(IDENT, NAME, ID) {ID, #NAME},
 #include "style_rolling_model.h"
 #undef ROLLING_MODEL
+    {ROLLING_CONTACT_CIRCLE, "contact_circle"},
 };
 const ModelName surfaceNames[] = {
 #define SURFACE_MODEL(IDENT, NAME, ID) {ID, #NAME},
@@ -253,7 +265,8 @@ void registerStyles(LAMMPS* lmp)
     std::call_once(contactModelsAdded, [lmp]() {
         for (const StyleRow& row : styleTable)
         {
-            if (row.family == StyleFamily::NormalModel || row.family == StyleFamily::GranularCombination)
+            if (row.family == StyleFamily::NormalModel || row.family == StyleFamily::RollingModel ||
+                row.family == StyleFamily::GranularCombination)
             {
                 row.add(lmp, row);
             }

@@ -4,6 +4,8 @@
 
 # ------------------------------------------------------------------ units
 add_executable(liggghts_plugins_unit_tests
+  unit/rolling_resistance_law_test.cpp
+  unit/sphere_slice_test.cpp
   unit/time_step_advice_test.cpp
   unit/voigt_law_test.cpp
 )
@@ -165,3 +167,9 @@ bedflow_bad_input(sensors_planes_reversed "fix s fines bedflow/sensors upper 0.0
   --expect "allowed: a height below the upper plane")
 bedflow_bad_input(massbalance_outlet_side "fix m fines bedflow/massbalance every 10 file m.csv outlet sideways 0"
   --var e=0.5 --expect "keyword 'outlet' has value 'sideways'" --expect "allowed: above|below")
+
+# Rolling resistance M_r = 3/8 alpha r_c |F_n|: deceleration of a rolling sphere
+bedflow_lg_case(rolling_contact_circle_deceleration check_rolling.py)
+bedflow_bad_input(rolling_negative_alpha "fix rf all property/global coefficientRollingFriction peratomtypepair 2 -0.1 0.7 0.7 0.7\npair_style gran model voigt tangential history rolling_friction contact_circle\npair_coeff * *"
+  --var e=0.5 --expect "rolling_friction contact_circle: property 'coefficientRollingFriction' of type pair (1,1) is -0.1"
+  --expect "allowed: alpha >= 0")
