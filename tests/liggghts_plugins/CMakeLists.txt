@@ -173,3 +173,7 @@ bedflow_lg_case(rolling_contact_circle_deceleration check_rolling.py)
 bedflow_bad_input(rolling_negative_alpha "fix rf all property/global coefficientRollingFriction peratomtypepair 2 -0.1 0.7 0.7 0.7\npair_style gran model voigt tangential history rolling_friction contact_circle\npair_coeff * *"
   --var e=0.5 --expect "rolling_friction contact_circle: property 'coefficientRollingFriction' of type pair (1,1) is -0.1"
   --expect "allowed: alpha >= 0")
+
+# DEM-only orifice tutorial (smoke mode): drops from A-F with ensembles, 30-fine arch case
+bedflow_lg_case(tutorial_orifice_dem_smoke check_tutorial_orifice_dem.py
+  ARGS ${PROJECT_SOURCE_DIR}/tutorials/orifice/dem)
