@@ -49,7 +49,9 @@ add_library(bedflow_liggghts SHARED
   contact/normal_model_voigt.cpp
   contact/rolling_model_contact_circle.cpp
   fixes/fix_advisor.cpp
+  fixes/fix_contact_force.cpp
   fixes/fix_frozen.cpp
+  fixes/fix_holdup_grid.cpp
   fixes/fix_holdup.cpp
   fixes/fix_inject.cpp
   fixes/fix_mass_balance.cpp

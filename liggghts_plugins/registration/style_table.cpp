@@ -13,7 +13,9 @@
 #include "contact/normal_model_voigt.h"
 #include "contact/rolling_model_contact_circle.h"
 #include "fixes/fix_advisor.h"
+#include "fixes/fix_contact_force.h"
 #include "fixes/fix_frozen.h"
+#include "fixes/fix_holdup_grid.h"
 #include "fixes/fix_holdup.h"
 #include "fixes/fix_inject.h"
 #include "fixes/fix_mass_balance.h"
@@ -128,6 +130,8 @@ const StyleRow styleTable[] = {
     {StyleFamily::Fix, "bedflow/holdup", &addFix<FixHoldup>, 0},
     {StyleFamily::Fix, "bedflow/massbalance", &addFix<FixMassBalance>, 0},
     {StyleFamily::Fix, "bedflow/sensors", &addFix<FixSensorPlanes>, 0},
+    {StyleFamily::Fix, "bedflow/contactforce", &addFix<FixContactForce>, 0},
+    {StyleFamily::Fix, "bedflow/holdupgrid", &addFix<FixHoldupGrid>, 0},
 };
 
 //- Normal models of the table (the ones whose unregistered combinations we refuse).

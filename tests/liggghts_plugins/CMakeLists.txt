@@ -177,3 +177,12 @@ bedflow_bad_input(rolling_negative_alpha "fix rf all property/global coefficient
 # DEM-only orifice tutorial (smoke mode): drops from A-F with ensembles, 30-fine arch case
 bedflow_lg_case(tutorial_orifice_dem_smoke check_tutorial_orifice_dem.py
   ARGS ${PROJECT_SOURCE_DIR}/tutorials/orifice/dem)
+
+# Contact force on a group and contact count (a fine resting on a frozen
+# sphere presses with its weight), and the local hold-up VTK grid
+bedflow_lg_case(contact_force_and_holdup_grid check_resting.py)
+bedflow_bad_input(contactforce_after_gravity "fix g all gravity 9.81 vector 0 0 -1\nfix cf bed bedflow/contactforce every 1 file cf.csv"
+  --var e=0.5 --expect "fix bedflow/contactforce (id cf): fix gravity (id g) acts on forces before it")
+bedflow_bad_input(holdupgrid_reversed_bounds "fix hg fines bedflow/holdupgrid grid 2 2 2 every 10 folder vtk bounds 0 1 0 1 1 0"
+  --var e=0.5 --expect "fix bedflow/holdupgrid (id hg): keyword 'bounds' has value '0'"
+  --expect "allowed: upper bound above the lower one")
