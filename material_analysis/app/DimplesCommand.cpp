@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -35,6 +36,9 @@ void run(DimpleSettings& s) {
         throw InputError::atKey("dimples (command line)", "--min-area", std::to_string(s.options.minArea), "an integer >= 1 (pixels)");
     s.options.dimplesAreDark = !s.brightDimples;
     s.options.excludeBorder = !s.keepBorder;
+    if (!(s.options.micrometresPerPixel > 0 && std::isfinite(s.options.micrometresPerPixel)))
+        throw InputError::atKey("dimples (command line)", "--scale", std::to_string(s.options.micrometresPerPixel),
+                                "a finite image scale > 0 in micrometres per pixel");
     const GrayImage image = GrayImage::read(s.image);
     const DimpleResult r = analyseDimples(image, s.options);
     std::vector<double> id, px, area, d, cx, cy;
@@ -93,7 +97,7 @@ void addDimpleSynth(CLI::App& synth) {
     sub->add_option("--seed", s->options.seed, "random seed");
     sub->callback([s]() {
         const SyntheticDimpleImage img = synthesizeDimpleImage(s->options);
-        img.image.writePgm(s->out);
+        img.image.writePgm(s->out, img.provenance);
         for (const auto& p : img.provenance) std::cout << "synth dimples: " << p << '\n';
     });
 }

@@ -50,6 +50,9 @@ std::vector<FlowCurve> readCurves(const JcFitSettings& s, const JohnsonCookRefer
                                      "an absolute temperature in K, 0 < T < melting temperature " +
                                          std::to_string(ref.meltingTemperature) + " K");
         const std::string path = c.name.front() == '/' ? c.name : directoryOf(s.manifest) + c.name;
+        if (!std::ifstream(path))
+            throw InputError::atLine(s.manifest, line, "file", c.name,
+                                     "a readable curve file, path relative to the manifest (looked for " + path + ")");
         if (s.strainMeasure == "plastic") {
             const CsvTable t = CsvTable::read(path, {"plastic_strain", "true_stress_MPa"});
             c.plasticStrain = t.column("plastic_strain");
@@ -119,6 +122,7 @@ void run(const JcFitSettings& s) {
     j["units"] = {{"A", "MPa"}, {"B", "MPa"}, {"n", "-"}, {"C", "-"}, {"m", "-"}};
     j["residual_definition"] = "(sigma_model - sigma) / sigma; relative_error = mean |residual| per curve";
 
+    std::unique_ptr<ModifiedJohnsonCookFitResult> mod;
     if (s.model == "original") {
         j["model"] = "original";
         j["equation"] = "sigma = (A + B eps_p^n) (1 + C ln(epsdot/epsdot0)) (1 - T*^m)";
@@ -135,8 +139,8 @@ void run(const JcFitSettings& s) {
         j["points"] = fit.summary.points;
         j["curves"] = curvesJson(fit.curves);
     } else {
-        const ModifiedJohnsonCookFitResult mod = fitModifiedJohnsonCook(curves, ref, fit, s.options);
-        const auto& p = mod.parameters;
+        mod = std::make_unique<ModifiedJohnsonCookFitResult>(fitModifiedJohnsonCook(curves, ref, fit, s.options));
+        const auto& p = mod->parameters;
         j["model"] = "modified";
         j["equation"] = "sigma = (A_i + B_i eps_p^n_i) (1 + C ln epsdot*) (1 - T*^m), "
                         "X_i = X0 + X1 ln epsdot* + X2 T* + X3 ln epsdot* T*";
@@ -149,12 +153,12 @@ void run(const JcFitSettings& s) {
         j["m"] = p.mIdentifiable ? nlohmann::json(p.m) : nlohmann::json();
         j["C_and_m_from"] = "the original Johnson-Cook fit below (held during the modified fit)";
         j["original_fit"] = original;
-        j["status"] = toString(mod.summary.status);
-        j["solver_message"] = mod.summary.message;
-        j["iterations"] = mod.summary.iterations;
-        j["residual_standard_deviation"] = mod.summary.residualStandardDeviation;
-        j["points"] = mod.summary.points;
-        j["curves"] = curvesJson(mod.curves);
+        j["status"] = toString(mod->summary.status);
+        j["solver_message"] = mod->summary.message;
+        j["iterations"] = mod->summary.iterations;
+        j["residual_standard_deviation"] = mod->summary.residualStandardDeviation;
+        j["points"] = mod->summary.points;
+        j["curves"] = curvesJson(mod->curves);
     }
     std::ofstream out(s.out);
     if (!out) throw InputError(s.out + ": cannot open the file for writing (--out)");
@@ -168,8 +172,6 @@ void run(const JcFitSettings& s) {
 
     if (!s.plot.empty()) {
         std::vector<PlotSeries> series;
-        std::unique_ptr<ModifiedJohnsonCookFitResult> mod;
-        if (s.model == "modified") mod = std::make_unique<ModifiedJohnsonCookFitResult>(fitModifiedJohnsonCook(curves, ref, fit, s.options));
         const auto params = fit.parameters.asArray();
         for (const auto& c : curves) {
             const FlowCurve w = window(c, s.options.minPlasticStrain, s.options.maxPlasticStrain);

@@ -97,10 +97,12 @@ GrayImage GrayImage::read(const std::string& file) {
                      "allowed: grayscale PGM (P2/P5) or PNG");
 }
 
-void GrayImage::writePgm(const std::string& file) const {
+void GrayImage::writePgm(const std::string& file, const std::vector<std::string>& comments) const {
     std::ofstream out(file, std::ios::binary);
     if (!out) throw InputError(file + ": cannot open the file for writing");
-    out << "P5\n" << width << ' ' << height << "\n255\n";
+    out << "P5\n";
+    for (const auto& c : comments) out << "# " << c << '\n';
+    out << width << ' ' << height << "\n255\n";
     out.write(reinterpret_cast<const char*>(pixels.data()), static_cast<std::streamsize>(pixels.size()));
 }
 

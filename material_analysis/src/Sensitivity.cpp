@@ -2,6 +2,7 @@
 
 #include "bedflow/material/Smoothing.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -33,7 +34,9 @@ SensitivityResult computeSensitivities(const std::vector<TrueCurve>& curves, con
                 r.notes.push_back(c.name + " does not reach true strain " + std::to_string(e) + "; left out there");
                 continue;
             }
-            const double s = interpolate(c.trueStrain, c.trueStress, e);
+            // Local quadratic smoothing around e (about 1 % of the points each side).
+            const SmoothedSeries sm = smoothQuadratic(c.trueStrain, c.trueStress, std::max<std::size_t>(2, c.trueStrain.size() / 100));
+            const double s = interpolate(c.trueStrain, sm.value, e);
             // Group keys rounded so that 2.8e-4 written twice is one group.
             const double tKey = std::round(c.temperature * 1e6) / 1e6;
             const double rKey = std::exp(std::round(std::log(c.strainRate) * 1e9) / 1e9);

@@ -15,7 +15,8 @@ struct GrayImage {
     std::uint8_t at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
     //- By extension-independent magic bytes; throws InputError naming the file.
     static GrayImage read(const std::string& file);
-    void writePgm(const std::string& file) const;
+    //- Binary PGM; `comments` become '#' header lines (how the image was made).
+    void writePgm(const std::string& file, const std::vector<std::string>& comments = {}) const;
 };
 
 } // namespace bedflow::material

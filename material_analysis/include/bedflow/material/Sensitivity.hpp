@@ -6,7 +6,8 @@
 //
 // (The study calls them m and n; these names keep them apart from the
 // Johnson-Cook exponents.) Each is the least-squares slope over all curves of
-// a group: same temperature (rate_sensitivity) or same rate
+// a group (stress read from each curve after local quadratic smoothing over
+// about 1 % of its points each side): same temperature (rate_sensitivity) or same rate
 // (temperature_sensitivity), at least two distinct values in the group.
 #pragma once
 
