@@ -1,6 +1,7 @@
 # material_analysis tests: GoogleTest unit tests (label unit) and case-level
 # CLI tests (label case), including bad inputs run against the ASan/UBSan
 # build of the CLI.
+find_package(PNG REQUIRED) # the PNG round-trip test writes a PNG
 add_executable(material_analysis_unit_tests
   JohnsonCookLawTest.cpp
   JohnsonCookFitTest.cpp
@@ -9,7 +10,7 @@ add_executable(material_analysis_unit_tests
   ShtbTest.cpp
   SensitivityAndDimplesTest.cpp
 )
-target_link_libraries(material_analysis_unit_tests PRIVATE bedflow_material GTest::gtest_main)
+target_link_libraries(material_analysis_unit_tests PRIVATE bedflow_material PNG::PNG GTest::gtest_main)
 gtest_discover_tests(material_analysis_unit_tests
   TEST_PREFIX "material."
   PROPERTIES LABELS unit)
@@ -104,3 +105,11 @@ add_test(NAME material.case.plot_without_gnuplot
     $<TARGET_FILE:material-analysis> ${MA_OUT}
   WORKING_DIRECTORY ${MA_BAD})
 set_tests_properties(material.case.plot_without_gnuplot PROPERTIES LABELS case)
+
+# The good paths under ASan/UBSan too: synth, shtb (strain and voltage),
+# tensile, sensitivity, jc-fit (both models), dimples, end to end.
+add_test(NAME material.case.asan_good_paths
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/asan_good_paths.sh $<TARGET_FILE:material-analysis-asan>
+    ${PROJECT_SOURCE_DIR}/tutorials/material/sus821l1/inputs ${CMAKE_CURRENT_BINARY_DIR}/asan_good_paths)
+set_tests_properties(material.case.asan_good_paths PROPERTIES LABELS case
+  ENVIRONMENT "ASAN_OPTIONS=exitcode=90:detect_leaks=1;UBSAN_OPTIONS=halt_on_error=1:exitcode=91:print_stacktrace=1")

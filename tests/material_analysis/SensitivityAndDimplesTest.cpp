@@ -6,7 +6,10 @@
 #include "bedflow/material/DimpleImageSynth.hpp"
 #include "bedflow/material/Sensitivity.hpp"
 
+#include <png.h>
+
 #include <cmath>
+#include <cstdio>
 
 using namespace bedflow::material;
 
@@ -55,4 +58,32 @@ TEST(Dimples, CountsKnownDisksAndTheirDiameters) {
     EXPECT_RELATIVE_NEAR(img.radii.size() / (512 * 512 * 0.05 * 0.05 * 1e-6), r.numberDensity, 1e-9);
     EXPECT_GT(r.threshold, 60);
     EXPECT_LT(r.threshold, 190);
+}
+
+TEST(Dimples, ReadsPngAndPgmToTheSamePixels) {
+    // A synthetic image written as PNG (libpng's simplified API) and as PGM
+    // (with provenance comments) must read back to identical pixels.
+    DimpleImageOptions o;
+    o.width = 97;
+    o.height = 61;
+    o.dimples = 5;
+    o.seed = 4;
+    const SyntheticDimpleImage img = synthesizeDimpleImage(o);
+    const std::string png = ::testing::TempDir() + "dimples_roundtrip.png";
+    const std::string pgm = ::testing::TempDir() + "dimples_roundtrip.pgm";
+    png_image out{};
+    out.version = PNG_IMAGE_VERSION;
+    out.width = o.width;
+    out.height = o.height;
+    out.format = PNG_FORMAT_GRAY;
+    ASSERT_TRUE(png_image_write_to_file(&out, png.c_str(), 0, img.image.pixels.data(), 0, nullptr)) << out.message;
+    img.image.writePgm(pgm, img.provenance);
+    const GrayImage fromPng = GrayImage::read(png);
+    const GrayImage fromPgm = GrayImage::read(pgm);
+    EXPECT_EQ(fromPng.width, o.width);
+    EXPECT_EQ(fromPng.height, o.height);
+    EXPECT_EQ(fromPng.pixels, img.image.pixels);
+    EXPECT_EQ(fromPgm.pixels, img.image.pixels);
+    std::remove(png.c_str());
+    std::remove(pgm.c_str());
 }

@@ -104,3 +104,22 @@ TEST(Shtb, BridgeVoltageRoundTrip) {
     }
     EXPECT_NEAR((Bridge{BridgeType::Half, 110.0, 10.0, 2.0}.volts(1e-3)), 110 * 1e-3 / 2 * 20, 1e-12);
 }
+
+TEST(Shtb, StudyConventionReportsReflectedMagnitudeAndSameStresses) {
+    // The study writes the reflected wave as a magnitude; with that flag the
+    // reflected column changes sign and nothing else changes (exactly).
+    const ShtbRig rig = ShtbRig::study();
+    ShtbSynthOptions o;
+    o.seed = 9;
+    const SyntheticShtbRecord rec = synthesizeShtb(rig, studyLaw(), o);
+    ShtbReductionOptions study;
+    study.convention = SignConvention::StudyMagnitude;
+    const ShtbReductionResult a = reduceShtb(rig, rec.time, rec.gauges, {}, "synthetic");
+    const ShtbReductionResult b = reduceShtb(rig, rec.time, rec.gauges, study, "synthetic");
+    ASSERT_EQ(a.time.size(), b.time.size());
+    const std::size_t k = a.time.size() / 2; // mid-pulse: reflected strain < 0 when signed
+    EXPECT_LT(a.reflected[k], 0.0);
+    EXPECT_DOUBLE_EQ(b.reflected[k], -a.reflected[k]);
+    EXPECT_DOUBLE_EQ(b.stressMean[k], a.stressMean[k]);
+    EXPECT_DOUBLE_EQ(b.strain.back(), a.strain.back());
+}
