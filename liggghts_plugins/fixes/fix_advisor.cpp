@@ -1,6 +1,7 @@
 #include "fixes/fix_advisor.h"
 
 #include "advisor/injection_source.h"
+#include "advisor/terminal_speed.h"
 #include "advisor/time_step_advice.h"
 #include "common/argument_reader.h"
 
@@ -34,7 +35,7 @@ const double standardGravity = 9.81;  // [m/s2], used with fall_height
 FixAdvisor::FixAdvisor(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg)
 {
     ArgumentReader args(lmp, styleName, id, narg, arg, 3);
-    const char* keywords = "mode, min_steps, max_overlap, impact_speed, terminal_speed, fall_height, expect";
+    const char* keywords = "mode, min_steps, max_overlap, impact_speed, terminal_speed, fall_height, gas, expect";
     while (!args.done())
     {
         const std::string key = args.keyword();
@@ -50,6 +51,11 @@ FixAdvisor::FixAdvisor(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg)
             terminalSpeed_ = args.nonNegative(key);
         else if (key == "fall_height")
             fallHeight_ = args.nonNegative(key);
+        else if (key == "gas")
+        {
+            gasDensity_ = args.positive("gas (density)");
+            gasViscosity_ = args.positive("gas (viscosity)");
+        }
         else if (key == "expect")
         {
             const long type = args.integerAtLeast("expect (type)", 1);
@@ -147,7 +153,7 @@ std::vector<int> FixAdvisor::wallTypes() const
     return walls;
 }
 
-double FixAdvisor::impactSpeed() const
+double FixAdvisor::impactSpeed(const std::map<int, TypeSample>& types, const std::vector<int>& frozen) const
 {
     if (impactSpeed_ > 0.0) return impactSpeed_;
     double local = 0.0;
@@ -162,6 +168,14 @@ double FixAdvisor::impactSpeed() const
         if (auto* source = dynamic_cast<InjectionSource*>(modify->fix[i]))
             speed = std::max(speed, source->injectionSpeed());
     speed = std::max(speed, terminalSpeed_);
+    if (gasDensity_ > 0.0)
+        for (const auto& t : types)
+        {
+            if (std::find(frozen.begin(), frozen.end(), t.first) != frozen.end()) continue;
+            const double d = t.second.diameter;
+            const double density = t.second.mass / (M_PI / 6.0 * d * d * d);
+            speed = std::max(speed, advisor::terminalSpeed(d, density, gasDensity_, gasViscosity_));
+        }
     speed = std::max(speed, std::sqrt(2.0 * standardGravity * fallHeight_));
     return speed;
 }
@@ -172,7 +186,7 @@ void FixAdvisor::setup(int)
     const std::vector<int> frozen = frozenTypes(types);
     auto isFrozen = [&](int t) { return std::find(frozen.begin(), frozen.end(), t) != frozen.end(); };
     const std::vector<int> walls = wallTypes();
-    advisor::Limits limits{update->dt, impactSpeed(), minSteps_, maxOverlap_};
+    advisor::Limits limits{update->dt, impactSpeed(types, frozen), minSteps_, maxOverlap_};
 
     std::ostringstream table, problems;
     char line[512];

@@ -17,6 +17,9 @@
 //                                     bedflow/inject fixes, terminal_speed and
 //                                     sqrt(2 g fall_height)
 //   terminal_speed V         (none)   [m/s] >= 0, counted by auto
+//   gas RHO MU               (none)   gas density [kg/m3] and viscosity [Pa s]:
+//                                     auto also counts each type's terminal
+//                                     speed (Schiller-Naumann; frozen types excluded)
 //   fall_height H            (none)   [m] >= 0, counted by auto with g = 9.81
 //   expect TYPE D RHO        (none)   particles of TYPE, diameter D [m] and
 //                                     density RHO [kg/m3] not yet inserted
@@ -61,7 +64,7 @@ private:
     std::map<int, TypeSample> sampleTypes() const;
     std::vector<int> frozenTypes(const std::map<int, TypeSample>& types) const;
     std::vector<int> wallTypes() const;
-    double impactSpeed() const;
+    double impactSpeed(const std::map<int, TypeSample>& types, const std::vector<int>& frozen) const;
 
     bool warnOnly_ = false;
     double minSteps_ = 20.0;
@@ -69,6 +72,8 @@ private:
     double impactSpeed_ = -1.0;  //- < 0: auto
     double terminalSpeed_ = 0.0;
     double fallHeight_ = 0.0;
+    double gasDensity_ = 0.0;    //- <= 0: no gas given
+    double gasViscosity_ = 0.0;
     std::map<int, TypeSample> expected_;
 
     bool havePairLaw_ = false;

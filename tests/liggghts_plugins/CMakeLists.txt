@@ -6,6 +6,7 @@
 add_executable(liggghts_plugins_unit_tests
   unit/rolling_resistance_law_test.cpp
   unit/sphere_slice_test.cpp
+  unit/terminal_speed_test.cpp
   unit/time_step_advice_test.cpp
   unit/voigt_law_test.cpp
 )
@@ -186,3 +187,12 @@ bedflow_bad_input(contactforce_after_gravity "fix g all gravity 9.81 vector 0 0 
 bedflow_bad_input(holdupgrid_reversed_bounds "fix hg fines bedflow/holdupgrid grid 2 2 2 every 10 folder vtk bounds 0 1 0 1 1 0"
   --var e=0.5 --expect "fix bedflow/holdupgrid (id hg): keyword 'bounds' has value '0'"
   --expect "allowed: upper bound above the lower one")
+
+# The driver's command line (-in -log -echo -var, -screen none)
+bedflow_lg_case(driver_command_line check_cli.py)
+# Advisor default impact speed from the gas: the 0.388 mm fine's terminal speed
+# (Schiller-Naumann, 1.94 m/s in the spec; frozen bed beads are not counted)
+bedflow_bad_input(advisor_gas_terminal_speed "fix bedfix bed bedflow/frozen\nfix adv all bedflow/advisor gas 1.2 1.8e-5 expect 1 0.000388 1369"
+  --var e=0.5 --must-run --expect "impact speed 1.942 m/s")
+bedflow_bad_input(advisor_gas_missing_viscosity "fix adv all bedflow/advisor gas 1.2"
+  --var e=0.5 --expect "keyword 'gas (viscosity)' needs a value (missing)")
