@@ -196,3 +196,6 @@ bedflow_bad_input(advisor_gas_terminal_speed "fix bedfix bed bedflow/frozen\nfix
   --var e=0.5 --must-run --expect "impact speed 1.942 m/s")
 bedflow_bad_input(advisor_gas_missing_viscosity "fix adv all bedflow/advisor gas 1.2"
   --var e=0.5 --expect "keyword 'gas (viscosity)' needs a value (missing)")
+
+# Frozen-frozen pairs stay out of the neighbour lists (and in with exclude_pairs no)
+bedflow_lg_case(frozen_pairs_excluded check_frozen_pairs.py)
