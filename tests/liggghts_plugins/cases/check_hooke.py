@@ -8,7 +8,8 @@ gammat = gamman as voigt's defaults).
    contact forces of every step agree to round-off (relative 1e-12 of the
    peak force);
 2. 64 spheres colliding in a walled box under gravity: positions and
-   velocities agree within 1e-9 relative (of the diameter / the largest speed).
+   velocities agree within 1e-9 relative (of the diameter / the largest speed);
+3. the same with kt = 0.4 K given to both (voigt's use_kt on).
 
 usage: check_hooke.py EXE SCRATCH"""
 import math
@@ -53,7 +54,7 @@ def final_state(folder):
 
 
 dt = math.pi / math.sqrt(K / (m / 2)) / 50
-common = {"K": K, "e": e, "dt": repr(dt), "steps": 3000,
+common = {"K": K, "KT": K, "useKt": "off", "e": e, "dt": repr(dt), "steps": 3000,
           "gnpp": repr(2 * zeta * math.sqrt(K / (m / 2))), "gnpw": repr(2 * zeta * math.sqrt(K / m))}
 outv = demcase.run_liggghts(exe, scratch + "/mv", "multi.in", dict(common, model="voigt"))
 outh = demcase.run_liggghts(exe, scratch + "/mh", "multi.in", dict(common, model="hooke_stiffness"))
@@ -70,6 +71,19 @@ print("%d spheres, %d steps: max |dx|/d = %.2e, max |dv|/v_max = %.2e (v_max %.3
       "with e 0.69 instead of 0.7: max |dx|/d = %.2e" % (len(sh), common["steps"], dx, dv, vmax, sens))
 if len(sv) != 64 or len(sh) != 64 or dx > 1e-9 or dv > 1e-9 or sens < 1e-4:
     failures.append("multi-particle trajectories")
+
+# voigt's optional kt (use_kt on) against hooke/stiffness with the same kt = 0.4 K;
+# without use_kt voigt keeps kt = K and must differ
+soft = dict(common, KT=0.4 * K)
+demcase.run_liggghts(exe, scratch + "/kv", "multi.in", dict(soft, model="voigt", useKt="on"))
+demcase.run_liggghts(exe, scratch + "/kh", "multi.in", dict(soft, model="hooke_stiffness"))
+demcase.run_liggghts(exe, scratch + "/ko", "multi.in", dict(soft, model="voigt", useKt="off"))
+kv, kh, ko = final_state(scratch + "/kv"), final_state(scratch + "/kh"), final_state(scratch + "/ko")
+dkt = max(abs(kv[i][k] - kh[i][k]) for i in kh for k in range(3)) / d
+dko = max(abs(ko[i][k] - kh[i][k]) for i in kh for k in range(3)) / d
+print("kt = 0.4 K: voigt use_kt on vs hooke/stiffness max |dx|/d = %.2e; voigt use_kt off: %.2e" % (dkt, dko))
+if dkt > 1e-9 or dko < 1e-4:
+    failures.append("use_kt")
 if failures:
     raise SystemExit("FAIL: " + ", ".join(failures))
 print("PASS")
