@@ -59,6 +59,12 @@ void FixFrozen::post_create()
     std::vector<char*> argv;
     for (std::string& w : words) argv.push_back(&w[0]);
     modify->add_fix(static_cast<int>(argv.size()), argv.data());
+    // LIGGGHTS' granular pair only needs the freeze fix to exist (it takes
+    // its group as the frozen one, m* = m_other).  Its per-step work, zeroing
+    // the frozen atoms' forces, is useless here (nothing integrates them) and
+    // costs a pass over all atoms every step: drop its post_force hook.
+    const int freezeIndex = modify->find_fix(freezeId_.c_str());
+    modify->fmask[freezeIndex] &= ~LAMMPS_NS::FixConst::POST_FORCE;
 
     if (excludePairs_)
     {
