@@ -58,7 +58,7 @@ void runShtb(ShtbSettings& s) {
         "stress_back_face_MPa = E A eps_T / A0; stress_front_face_MPa = E A (eps_I + eps_R) / A0; "
         "stress_mean_MPa = E A (eps_I + eps_R + eps_T) / (2 A0)",
         "equilibrium_ratio = front/back face force (low-passed); 0 where the back-face force is below 10 % of its peak",
-        std::string("dispersion correction: ") + (s.dispersionCorrection ? "Rayleigh-Love" : "off") +
+        std::string("dispersion correction: ") + (s.dispersionCorrection ? "Pochhammer-Chree first mode" : "off") +
             "; low-pass " + std::to_string(s.options.lowPassCutoff) + " Hz (zero-phase)"};
     writeCsv(s.out, comments,
              {"time_s", "engineering_strain", "engineering_strain_1wave", "strain_rate_per_s", "strain_rate_1wave_per_s",
@@ -141,7 +141,7 @@ void addShtb(CLI::App& app) {
     sub->add_option("--signal", s->signal, "strain (signed, tension positive) or voltage (bridge in the rig file)")
         ->check(CLI::IsMember({"strain", "voltage"}));
     sub->add_option("--low-pass", s->options.lowPassCutoff, "zero-phase low-pass cutoff [Hz], 0 = off");
-    sub->add_flag("--dispersion-correction", s->dispersionCorrection, "Rayleigh-Love first-mode dispersion correction");
+    sub->add_flag("--dispersion-correction", s->dispersionCorrection, "Pochhammer-Chree first-mode dispersion correction");
     sub->add_option("--convention", s->convention, "signed (default) or study (reflected wave as a magnitude)")
         ->check(CLI::IsMember({"signed", "study"}));
     sub->add_option("--equilibrium-threshold", s->options.equilibriumThreshold, "mean |1 - front/back| allowed [-]");

@@ -57,29 +57,37 @@ std::vector<double> delayed(const std::vector<double>& x, double d) {
 }
 
 std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
-                              const LoveDispersion& bar) {
+                              const std::function<double(double)>& wavenumber) {
+    // Zero padding longer than the travel time (from the long-wave slowness,
+    // the largest for these bars) plus a margin, so nothing wraps around.
+    const double w1 = 2 * M_PI / (x.size() * dt);
+    const double slowness = std::abs(wavenumber(w1) / w1);
+    const double travel = std::isfinite(slowness) ? std::abs(distance) * slowness / dt : x.size();
     std::size_t n = 1;
-    while (n < 2 * x.size()) n *= 2;
-    // Pad with the end value held then tapered to zero, to limit wrap-around.
+    while (n < x.size() + static_cast<std::size_t>(1.5 * travel) + 256) n *= 2;
     std::vector<double> padded(n, 0.0);
     std::copy(x.begin(), x.end(), padded.begin());
     Eigen::FFT<double> fft;
     std::vector<std::complex<double>> spectrum;
     fft.fwd(spectrum, padded);
-    const double rg = bar.radius / std::sqrt(2.0);
-    const double beta = bar.poissonRatio * rg;
     for (std::size_t k = 0; k < n; ++k) {
         const double f = (k <= n / 2 ? static_cast<double>(k) : static_cast<double>(k) - n) / (n * dt);
-        const double w = 2 * M_PI * f;
-        const double disc = bar.waveSpeed * bar.waveSpeed - beta * beta * w * w;
-        if (disc <= 0) { spectrum[k] = 0.0; continue; }
-        const double wavenumber = w / std::sqrt(disc);
-        spectrum[k] *= std::polar(1.0, -wavenumber * distance);
+        const double kw = wavenumber(2 * M_PI * f);
+        spectrum[k] = std::isfinite(kw) ? spectrum[k] * std::polar(1.0, -kw * distance) : 0.0;
     }
     std::vector<double> out;
     fft.inv(out, spectrum);
     out.resize(x.size());
     return out;
+}
+
+std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
+                              const LoveDispersion& bar) {
+    const double beta = bar.poissonRatio * bar.radius / std::sqrt(2.0);
+    return propagate(x, dt, distance, [&](double w) {
+        const double disc = bar.waveSpeed * bar.waveSpeed - beta * beta * w * w;
+        return disc > 0 ? w / std::sqrt(disc) : std::nan("");
+    });
 }
 
 double meanOf(const std::vector<double>& x, std::size_t n) {

@@ -2,6 +2,7 @@
 
 #include "bedflow/material/BarSignal.hpp"
 #include "bedflow/material/InputError.hpp"
+#include "bedflow/material/PochhammerChree.hpp"
 #include "bedflow/material/Smoothing.hpp"
 
 #include <algorithm>
@@ -97,13 +98,14 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
     std::vector<double> Ia(n);
     for (std::size_t k = 0; k < n; ++k) Ia[k] = a[k] - Ra[k];
 
-    const LoveDispersion love{c, rig.poissonRatio, 0.5 * rig.diameter};
     const double da = st.far->distance, dOut = st.output->distance;
     std::vector<double> I, R, T;
     if (o.dispersionCorrection) {
-        I = propagate(Ia, dt, da, love);
-        R = propagate(Ra, dt, -da, love);
-        T = propagate(sig[st.output->name], dt, -dOut, love);
+        const PochhammerChree mode(c, rig.poissonRatio, 0.5 * rig.diameter);
+        const auto k = [&mode](double omega) { return mode.wavenumber(omega); };
+        I = propagate(Ia, dt, da, k);
+        R = propagate(Ra, dt, -da, k);
+        T = propagate(sig[st.output->name], dt, -dOut, k);
     } else {
         I = delayed(Ia, da / c / dt);
         R = delayed(Ra, -da / c / dt);

@@ -4,7 +4,8 @@
 // 0.5 m on the input bar, 0.5 m on the output bar, so incident and reflected
 // pulses overlap at both input gauges: pulse 0.8 ms = 4 m, reflected arrives
 // 2 d/c = 0.6 ms and 0.2 ms after the incident), Rayleigh-Love dispersion,
-// specimen inertia (ring-up), 2 % zero offsets, 0.3 % noise, seed 7.
+// specimen inertia (ring-up), 2 % zero offsets, 0.3 % noise, seed 7. The
+// reduction runs without and with its (Pochhammer-Chree) dispersion correction.
 // Law: the study's Johnson-Cook set (A=609 MPa, B=1008.5 MPa, n=0.5787,
 // C=0.012822, m=3.9; epsdot0 = 2.8e-4 1/s, T0 = 293 K, Tm = 1700 K), 293 K.
 // Reference: the law's engineering stress at the reduced engineering strain
@@ -13,6 +14,7 @@
 #include "MaterialTestHelpers.hpp"
 
 #include "bedflow/material/BarSignal.hpp"
+#include "bedflow/material/PochhammerChree.hpp"
 #include "bedflow/material/ShtbReduction.hpp"
 #include "bedflow/material/ShtbSynth.hpp"
 
@@ -122,4 +124,18 @@ TEST(Shtb, StudyConventionReportsReflectedMagnitudeAndSameStresses) {
     EXPECT_DOUBLE_EQ(b.reflected[k], -a.reflected[k]);
     EXPECT_DOUBLE_EQ(b.stressMean[k], a.stressMean[k]);
     EXPECT_DOUBLE_EQ(b.strain.back(), a.strain.back());
+}
+
+TEST(PochhammerChree, FirstModeHasRayleighLimitsAndInverts) {
+    // References: long waves, Rayleigh's correction c/c0 = 1 - nu^2 (k a)^2 / 4
+    // (Graff, Wave Motion in Elastic Solids, eq. 8.2.19), within 1e-4 for
+    // k a <= 0.2; short waves, the Rayleigh surface wave speed, Viktorov's
+    // c_R/c2 = (0.862 + 1.14 nu)/(1 + nu), c2/c0 = 1/sqrt(2 (1 + nu)), within 0.5 %.
+    const double nu = 0.29;
+    const PochhammerChree mode(1.0, nu, 1.0);
+    for (double ka : {0.05, 0.1, 0.2}) EXPECT_NEAR(mode.phaseVelocity(ka), 1 - nu * nu * ka * ka / 4, 1e-4);
+    const double rayleigh = (0.862 + 1.14 * nu) / (1 + nu) / std::sqrt(2 * (1 + nu));
+    EXPECT_RELATIVE_NEAR(rayleigh, mode.phaseVelocity(19.0), 0.005);
+    for (double ka : {0.3, 1.0, 2.5, 6.0}) EXPECT_RELATIVE_NEAR(ka, mode.wavenumber(ka * mode.phaseVelocity(ka)), 1e-3);
+    EXPECT_DOUBLE_EQ(mode.wavenumber(-2.0), -mode.wavenumber(2.0));
 }

@@ -15,6 +15,7 @@ cat > "$work/law.json" <<LAW
  "elastic_modulus_MPa": 205000}
 LAW
 echo "file,strain_rate,temperature" > "$work/curves/manifest.csv"
+echo "file,strain_rate,temperature" > "$work/curves/manifest-total.csv"
 seed=0
 for T in 294 500 700 900; do
     for rate in 1 100 3000; do
@@ -22,14 +23,19 @@ for T in 294 500 700 900; do
         "$cli" synth quasi-static --law "$work/law.json" --strain-rate $rate --temperature $T --seed $seed \
             --out "$work/eng-$T-$rate.csv" > /dev/null || exit 1
         "$cli" tensile --curve "$work/eng-$T-$rate.csv" --modulus 205000 --out "$work/p-$T-$rate.json" \
-            --plastic-out "$work/curves/c-$T-$rate.csv" || exit 1
+            --plastic-out "$work/curves/c-$T-$rate.csv" --true-out "$work/curves/t-$T-$rate.csv" || exit 1
         echo "c-$T-$rate.csv,$rate,$T" >> "$work/curves/manifest.csv"
+        echo "t-$T-$rate.csv,$rate,$T" >> "$work/curves/manifest-total.csv"
     done
 done
 "$cli" jc-fit --curves "$work/curves/manifest.csv" --reference-rate 1 --reference-temperature 294 \
     --melting-temperature 1793 --model original --out "$work/fit.json" || exit 1
 "$cli" jc-fit --curves "$work/curves/manifest.csv" --reference-rate 1 --reference-temperature 294 \
     --melting-temperature 1793 --model modified --out "$work/fit-modified.json" || exit 1
+# Curves as total true strain (true_strain,true_stress_MPa), converted by jc-fit.
+"$cli" jc-fit --curves "$work/curves/manifest-total.csv" --reference-rate 1 --reference-temperature 294 \
+    --melting-temperature 1793 --model original --strain-measure total --modulus 205000 \
+    --out "$work/fit-total.json" || exit 1
 top() { sed -n "s/^  \"$2\": \([^,]*\),\{0,1\}\$/\1/p" "$1" | head -n 1; }
 status=0
 check() { # name reference tolerance
@@ -39,6 +45,11 @@ check() { # name reference tolerance
     fi
 }
 check A 792 0.03; check B 510 0.03; check n 0.26 0.05; check C 0.014 0.10; check m 1.03 0.10
+for k in A B; do
+    a=$(top "$work/fit.json" $k); b=$(top "$work/fit-total.json" $k)
+    awk -v a="$a" -v b="$b" -v k=$k 'BEGIN { d = (a - b) / a; if (d < 0) d = -d; printf "%s from total strain %g vs plastic %g\n", k, b, a; exit !(d < 1e-6) }' ||
+        { echo "FAIL: --strain-measure total gives a different $k"; status=1; }
+done
 curves=$(grep -c '"relative_error"' "$work/fit.json")
 [ "$curves" -eq 12 ] || { echo "FAIL: $curves curves with relative_error, expected 12"; status=1; }
 grep -q '"file": "c-900-3000.csv"' "$work/fit.json" || { echo "FAIL: curve file names missing"; status=1; }

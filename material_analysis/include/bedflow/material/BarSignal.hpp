@@ -1,6 +1,7 @@
 // BarSignal: signal operations on uniformly sampled bar-gauge records.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 namespace bedflow::material {
@@ -26,6 +27,11 @@ struct LoveDispersion {
 //- with dispersion; < 0: backward, undoing it), sampled every dt [s].
 std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
                               const LoveDispersion& bar);
+
+//- The same with any dispersion relation: wavenumber(omega) [1/m], odd in
+//- omega; a NaN wavenumber means "does not propagate" (set to zero).
+std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
+                              const std::function<double(double)>& wavenumber);
 
 //- First sample where |x - baseline| exceeds `fraction` of its peak, moved
 //- back to where the rise starts (linear extrapolation of the 10-50 % rise).

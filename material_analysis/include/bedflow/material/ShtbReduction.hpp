@@ -24,7 +24,8 @@
 // (time domain, exact for a non-dispersive bar: R_a(t) = eps_b(t - tau) -
 // eps_a(t - 2 tau) + R_a(t - 2 tau), tau = gauge spacing / c), shift of each
 // wave to its specimen face by distance/c (or, with dispersionCorrection,
-// Rayleigh-Love dispersive propagation), then the relations above.
+// the phase shift of the Pochhammer-Chree first mode over that distance),
+// then the relations above.
 #pragma once
 
 #include "bedflow/material/ShtbRig.hpp"

@@ -7,7 +7,8 @@
 //    The pulse gets a raised-cosine rise of riseTime (impact-face flatness).
 // 2. Bars: linear elastic, 1-D; each wave is carried from where it is made
 //    to each gauge by Rayleigh-Love dispersive propagation (FFT), or a pure
-//    delay without dispersion. Free far ends reflect waves with inverted
+//    delay without dispersion (the reduction's correction uses the exact
+//    Pochhammer-Chree first mode instead, a different relation). Free far ends reflect waves with inverted
 //    strain (the reflected wave's return from the flange, the transmitted
 //    wave's return from the output bar's end).
 // 3. Specimen: a chain of `specimenElements` elements with lumped masses
