@@ -44,7 +44,8 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     ),
     particles(get<word>("particles")),
     alphaMin(1),
-    rhoGas(get<scalar>("rhoGas"))
+    rhoGas(get<scalar>("rhoGas")),
+    smoothingLength(0)
 {
     if (!(rhoGas > 0))
     {
@@ -58,18 +59,22 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
         checkKeys(*this, wordList({"particles", "rhoGas"}));
         return;
     }
-    if (particles != "fixedBed")
+    if (particles != "fixedBed" && particles != "liggghts")
     {
         FatalIOErrorInFunction(*this)
             << "Unknown particles type " << particles << " in " << name()
-            << ". Valid types are: none, fixedBed" << exit(FatalIOError);
+            << ". Valid types are: none, fixedBed, liggghts" << exit(FatalIOError);
     }
 
     checkKeys
     (
         *this,
-        wordList
+        particles == "fixedBed"
+      ? wordList
         ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed"})
+      : wordList
+        ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed",
+          "liggghts", "smoothingLength"})
     );
     dragLaw = get<word>("dragLaw");
     voidFraction = get<word>("voidFraction");
@@ -93,12 +98,32 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
             << " is not allowed: it must lie in (0, 1)" << exit(FatalIOError);
     }
 
-    const dictionary& bed = subDict("fixedBed");
-    checkKeys(bed, wordList({"file"}));
-    fixedBedFile = bed.get<fileName>("file");
-    fixedBedFile.expand();
-    if (!fixedBedFile.isAbsolute())
+    if (particles == "liggghts")
     {
-        fixedBedFile = mesh.time().globalPath()/fixedBedFile;
+        const dictionary& dem = subDict("liggghts");
+        checkKeys(dem, wordList({"inputScript"}));
+        demInputScript = dem.get<fileName>("inputScript");
+        smoothingLength = getOrDefault<scalar>("smoothingLength", 0);
+        if (!(smoothingLength >= 0))
+        {
+            FatalIOErrorInFunction(*this)
+                << "smoothingLength " << smoothingLength << " in "
+                << name().c_str() << " is not allowed: it must be >= 0 [m]"
+                << " (0: off)" << exit(FatalIOError);
+        }
+    }
+
+    // A fixed bed is required for particles fixedBed, optional (cached
+    // beside the moving particles) for liggghts
+    if (particles == "fixedBed" || found("fixedBed"))
+    {
+        const dictionary& bed = subDict("fixedBed");
+        checkKeys(bed, wordList({"file"}));
+        fixedBedFile = bed.get<fileName>("file");
+        fixedBedFile.expand();
+        if (!fixedBedFile.isAbsolute())
+        {
+            fixedBedFile = mesh.time().globalPath()/fixedBedFile;
+        }
     }
 }

@@ -10,17 +10,24 @@ Description
     naming the file, the key, the value and what is allowed.
 
     \verbatim
-    particles       fixedBed;       // none | fixedBed
+    particles       fixedBed;       // none | fixedBed | liggghts
     rhoGas          1.2;            // gas density [kg/m3]; p is p/rho
 
     // with particles other than none:
     dragLaw         Gidaspow;       // SchillerNaumann | Ergun | WenYu | Gidaspow
     voidFraction    divided;        // centre | divided
     alphaMin        0.2;            // floor on alpha_f, in (0, 1)
-    fixedBed                        // a bed that never moves
-    {
+    fixedBed                        // a bed that never moves (required
+    {                               // for fixedBed, optional for liggghts)
         file        "constant/bed.csv"; // header, then x,y,z,d [m] per line
     }
+    liggghts                        // for particles liggghts
+    {
+        inputScript "in.liggghts";  // DEM input script, relative to the case
+    }
+    smoothingLength 0;              // liggghts only, optional [m]: spread each
+                                    // particle's volume and drag over a sphere
+                                    // of this radius (0: off)
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -57,8 +64,15 @@ public:
     //- Gas density [kg/m3]
     scalar rhoGas;
 
-    //- Fixed-bed particle file
+    //- Radius of the sphere over which a moving particle's volume and drag
+    //  are spread, when larger than the particle [m]; 0: off
+    scalar smoothingLength;
+
+    //- Fixed-bed particle file (empty without a fixed bed)
     fileName fixedBedFile;
+
+    //- DEM input script, relative to the case (particles liggghts)
+    fileName demInputScript;
 
     explicit couplingProperties(const fvMesh& mesh);
 

@@ -1,14 +1,15 @@
 // Gas momentum, volume averaged (the alpha_f grad p form):
 //   ddt(alpha_f U) + div(alpha_f phi U) - div(alpha_f nu grad U)
 //     = -alpha_f grad p + alpha_f g - Kd (U - U_p)
-// Drag is semi-implicit: -Kd U through fvm::Sp, Kd U_p explicit (zero for a
-// fixed bed). The explicit forces enter as face fluxes (phiForces) so that
+// Drag is semi-implicit: -Kd U through fvm::Sp, KdUp = sum c_p U_p explicit
+// (zero for a fixed bed). The explicit forces enter as face fluxes (phiForces) so that
 // pressure and forces balance face by face, as in DPMFoam.
 
 if (bed)
 {
-    bed->updateDragCoefficient(alphaf, U, laminarTransport.nu()(), Kd);
+    bed->updateDragCoefficient(alphaf, U, laminarTransport.nu()(), KdBed);
 }
+Kd = KdBed + KdDem;
 
 const volScalarField alphafNu("alphafNu", alphaf*laminarTransport.nu());
 
@@ -31,7 +32,11 @@ fvOptions.constrain(UEqn);
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 
-surfaceScalarField phiForces("phiForces", alphaff*rAUf*(g & mesh.Sf()));
+surfaceScalarField phiForces
+(
+    "phiForces",
+    fvc::flux(rAU*KdUp) + alphaff*rAUf*(g & mesh.Sf())
+);
 
 if (pimple.momentumPredictor())
 {

@@ -36,42 +36,59 @@ volScalarField alphaf
     zeroGradientFvPatchScalarField::typeName
 );
 
-// Drag coefficient per unit gas mass Kd = K_sl/rho_f [1/s]; the gas
-// momentum equation gets -Kd (U - U_p)
+// Drag coefficient per unit gas mass Kd = K_sl/rho_f [1/s], total and per
+// source; KdUp = sum c_p U_p of the moving particles [m/s2]. The gas
+// momentum equation gets -Kd U + KdUp.
+const dimensionedScalar zeroKd(dimless/dimTime, Zero);
 volScalarField Kd
 (
     IOobject("Kd", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh, zeroKd, zeroGradientFvPatchScalarField::typeName
+);
+volScalarField KdBed("KdBed", Kd);
+volScalarField KdDem("KdDem", Kd);
+volVectorField KdUp
+(
+    IOobject("KdUp", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
     mesh,
-    dimensionedScalar(dimless/dimTime, Zero),
-    zeroGradientFvPatchScalarField::typeName
+    dimensionedVector(dimVelocity/dimTime, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);
+
+// Solid fraction of the fixed bed, computed once and cached
+volScalarField::Internal alphaBed
+(
+    IOobject("alphaBed", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimless, Zero)
 );
 
 std::unique_ptr<Foam::bedflow::fixedBed> bed;
-if (coupling.particles == "fixedBed")
+if (!coupling.fixedBedFile.empty())
 {
     bed.reset(new Foam::bedflow::fixedBed(mesh, coupling));
+    alphaBed = bed->solidFraction();
+}
 
-    // A fixed bed's void fraction is computed once
-    alphaf.primitiveFieldRef() = 1 - bed->solidFraction()().field();
-    // Checked per rank, so that the message names a local cell
-    const label celli = findMin(alphaf.primitiveField());
-    if (celli >= 0 && alphaf[celli] < coupling.alphaMin)
-    {
-        FatalErrorInFunction
-            << "The fixed bed gives alpha_f = " << alphaf[celli]
-            << " below alphaMin " << coupling.alphaMin << " ("
-            << coupling.name() << ") in cell " << celli
-            << " at " << mesh.C()[celli]
-            << ". Use the divided void-fraction model or a coarser mesh."
-            << exit(FatalError);
-    }
-    const scalar alphaLow = gMin(alphaf.primitiveField());
-    alphaf.correctBoundaryConditions();
-    Info<< "Fixed bed: alpha_f min " << alphaLow
-        << ", mean " << alphaf.weightedAverage(mesh.V()).value() << nl << endl;
+std::unique_ptr<Foam::bedflow::demCoupling> dem;
+if (coupling.particles == "liggghts")
+{
+    dem.reset(new Foam::bedflow::demCoupling(mesh, coupling));
+    dem->receive();   // the initial particles' void fraction
 }
 
 surfaceScalarField alphaff("alphaff", fvc::interpolate(alphaf));
 surfaceScalarField alphaPhi("alphaPhi", alphaff*phi);
+
+alphaf.oldTime();   // keep the old time level: alpha_f changes with the DEM
+#include "updateVoidFraction.H"
+
+// The first DEM interval already feels the initial gas
+if (dem)
+{
+    dem->updateDrag(alphaf, U, laminarTransport.nu()(), KdDem, KdUp);
+    dem->sendForces(U, p, KdDem, KdUp);
+}
+
 
 #include "createFvOptions.H"

@@ -15,8 +15,10 @@ Description
     U is the interstitial gas velocity and p the kinematic pressure p/rho
     (times rhoGas of constant/couplingProperties for Pa). Kd = K_sl/rho_f is
     the drag coefficient of the particles in each cell. What the gas sees is
-    set in constant/couplingProperties: no particles (alpha_f = 1), or a
-    fixed bed whose void fraction is computed once. The gas is laminar.
+    set in constant/couplingProperties: no particles (alpha_f = 1), a fixed
+    bed whose void fraction is computed once, and/or moving particles of a
+    LIGGGHTS instance hosted on the same MPI ranks, advanced by a whole
+    number of DEM steps per CFD step. The gas is laminar.
 
 \*---------------------------------------------------------------------------*/
 
@@ -26,6 +28,7 @@ Description
 #include "fvOptions.H"
 #include "couplingProperties.H"
 #include "fixedBed.H"
+#include "demCoupling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -61,6 +64,13 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        if (dem)
+        {
+            dem->evolve();
+            #include "updateVoidFraction.H"
+            dem->updateDrag(alphaf, U, laminarTransport.nu()(), KdDem, KdUp);
+        }
+
         while (pimple.loop())
         {
             #include "UEqn.H"
@@ -78,7 +88,11 @@ int main(int argc, char *argv[])
 
         if (bed)
         {
-            bed->reportForces(U, alphaf, Kd, p);
+            bed->reportForces(U, alphaf, KdBed, p);
+        }
+        if (dem)
+        {
+            dem->sendForces(U, p, KdDem, KdUp);
         }
 
         runTime.write();

@@ -37,3 +37,34 @@ set_tests_properties(case.validation.fixedBedErgun.np1VsNp2 PROPERTIES
 add_test(NAME case.coupling.badInput
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling_errors.sh ${CASE_WORK}/couplingErrors)
 set_tests_properties(case.coupling.badInput PROPERTIES LABELS "case" TIMEOUT 300)
+
+# Coupled settling (demPimpleFoam hosting LIGGGHTS): terminal velocity against
+# Schiller-Naumann (the tutorial's own check), exact momentum exchange, and 1
+# vs 2 ranks with CFD (z) and DEM (x) decompositions that do not match, so the
+# particle crosses CFD ranks.
+set(SETTLING ${CASE_WORK}/settling)
+add_test(NAME case.validation.settling.quick
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/settling ${SETTLING}/quick)
+add_test(NAME case.validation.settling.momentumExchange
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py momentum
+                 ${SETTLING}/quick/runs/d0.388_r0.3_SN/log.demPimpleFoam)
+add_test(NAME case.validation.settling.smoke.np1
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/settling ${SETTLING}/np1 --smoke)
+add_test(NAME case.validation.settling.smoke.np2
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/settling ${SETTLING}/np2 --smoke -np 2)
+add_test(NAME case.validation.settling.np1VsNp2
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py trajectories
+                 ${SETTLING}/np1/runs/d0.388_r0.3_SN ${SETTLING}/np2/runs/d0.388_r0.3_SN 1e-8)
+set_tests_properties(case.validation.settling.quick PROPERTIES
+    LABELS "case" FIXTURES_SETUP settlingQuick TIMEOUT 1200)
+set_tests_properties(case.validation.settling.momentumExchange PROPERTIES
+    LABELS "case" FIXTURES_REQUIRED settlingQuick TIMEOUT 60)
+set_tests_properties(case.validation.settling.smoke.np1 PROPERTIES
+    LABELS "case" FIXTURES_SETUP settlingNp1 TIMEOUT 300)
+set_tests_properties(case.validation.settling.smoke.np2 PROPERTIES
+    LABELS "case;parallel" FIXTURES_SETUP settlingNp2 TIMEOUT 300)
+set_tests_properties(case.validation.settling.np1VsNp2 PROPERTIES
+    LABELS "case;parallel" FIXTURES_REQUIRED "settlingNp1;settlingNp2" TIMEOUT 60)

@@ -32,4 +32,27 @@ check missingBedFile  's|constant/bed.csv|constant/nobed.csv|' "Cannot open the 
 check belowFloor      's/^alphaMin .*/alphaMin 0.5;/' "alpha_f = 0.4764.* below alphaMin 0.5 .* in cell"
 check unknownBedKey   's|file .*|&\n        scale 2;|' "Unknown key 'scale' in .*fixedBed"
 check missingKey      '/^dragLaw/d' "Entry 'dragLaw' not found in dictionary .*couplingProperties"
+# Coupled (LIGGGHTS) settings, on a short settling run
+tut="$work/settling"
+cp -r "$BEDFLOW_DIR/tutorials/validation/settling" "$tut"
+(cd "$tut" && ./settling.py make base 0.388e-3 0.3 SchillerNaumann 0.01 divided 2 \
+    && cd runs/base && blockMesh > log.blockMesh 2>&1) || exit 1
+base="$tut/runs/base"
+cp "$base/system/controlDict" "$work/controlDict.orig"
+checkC() {   # like check, but edits system/controlDict
+    local c="$work/$1"
+    cp -r "$base" "$c"; cp "$work/controlDict.orig" "$c/system/controlDict"
+    sed -i "$2" "$c/system/controlDict"
+    if (cd "$c" && demPimpleFoam > log 2>&1); then
+        echo "FAIL $1: demPimpleFoam accepted it"; fails=$((fails+1)); return
+    fi
+    if grep -q -- "$3" "$c/log"; then echo "ok   $1"
+    else echo "FAIL $1: no '$3' in the output:"; tail -n 15 "$c/log"; fails=$((fails+1)); fi
+}
+checkC dtNotMultiple  's/^deltaT .*/deltaT 2.5e-5;/' "The CFD time step 2.5e-05 s .* is not a multiple of the DEM time step 1e-05 s"
+checkC adjustTimeStep 's/^adjustTimeStep .*/adjustTimeStep yes;/' "adjustTimeStep yes cannot be used with particles liggghts"
+check missingScript   's/in.liggghts/in.missing/' "cannot read the DEM input script .*in.missing"
+check negativeSmoothing 's/^smoothingLength .*/smoothingLength -1;/' "smoothingLength -1 .* must be >= 0"
+check unknownDemKey   's/inputScript "in.liggghts";/&\n    screen on;/' "Unknown key 'screen' in .*liggghts"
+
 [ $fails -eq 0 ]

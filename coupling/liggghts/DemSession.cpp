@@ -1,0 +1,112 @@
+// The only translation unit of the coupling that includes LIGGGHTS headers.
+#include "DemSession.hpp"
+
+#include "FixCouplingForce.h"
+#include "registration/liggghts_private_access.h"
+#include "registration/register_styles.h"
+
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace bedflow::coupling {
+
+namespace {
+LAMMPS_NS::Fix* createCouplingForce(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
+{
+    return new bedflow::FixCouplingForce(lmp, narg, arg);
+}
+}  // namespace
+
+struct DemSession::Impl {
+    MPI_Comm comm = MPI_COMM_NULL;
+    LAMMPS_NS::LAMMPS* lmp = nullptr;
+    bedflow::FixCouplingForce* fix = nullptr;
+    std::vector<int> lastOrder;  //!< local indices of the last localParticles()
+};
+
+DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
+                       const std::string& logFile, const std::string& screenFile)
+: impl_(std::make_unique<Impl>())
+{
+    if (!std::ifstream(inputScript)) {
+        throw std::runtime_error("cannot read the DEM input script " + inputScript);
+    }
+    MPI_Comm_dup(comm, &impl_->comm);
+    std::vector<std::string> args{"liggghts", "-log", logFile, "-screen", screenFile};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    impl_->lmp = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), impl_->comm);
+    bedflow::registerStyles(impl_->lmp);
+    bedflow::addFixStyle(*impl_->lmp->modify, "bedflow/couplingForce", &createCouplingForce);
+    impl_->lmp->input->file(inputScript.c_str());
+    impl_->lmp->input->one("fix bedflowCoupling all bedflow/couplingForce");
+    const int ifix = impl_->lmp->modify->find_fix("bedflowCoupling");
+    impl_->fix = static_cast<bedflow::FixCouplingForce*>(impl_->lmp->modify->fix[ifix]);
+    // The first run's setup resets a new per-atom property to its defaults:
+    // do it now, before the coupling sets the first forces
+    impl_->lmp->input->one("run 0 post no");
+}
+
+DemSession::~DemSession()
+{
+    delete impl_->lmp;
+    if (impl_->comm != MPI_COMM_NULL) MPI_Comm_free(&impl_->comm);
+}
+
+double DemSession::timeStep() const
+{
+    return impl_->lmp->update->dt;
+}
+
+void DemSession::run(long nSteps)
+{
+    impl_->lmp->input->one(("run " + std::to_string(nSteps) + " pre no post no").c_str());
+}
+
+std::vector<ParticleRecord> DemSession::localParticles() const
+{
+    LAMMPS_NS::Atom* atom = impl_->lmp->atom;
+    std::vector<ParticleRecord> out;
+    impl_->lastOrder.clear();
+    for (int i = 0; i < atom->nlocal; ++i) {
+        const double r = atom->radius[i];
+        const double volume = 4.0 / 3.0 * M_PI * r * r * r;
+        out.push_back({{atom->x[i][0], atom->x[i][1], atom->x[i][2]},
+                       {atom->v[i][0], atom->v[i][1], atom->v[i][2]},
+                       r, atom->rmass[i] / volume, static_cast<std::int64_t>(atom->tag[i])});
+        impl_->lastOrder.push_back(i);
+    }
+    return out;
+}
+
+void DemSession::setCouplingForces(const std::vector<std::array<double, 3>>& forces)
+{
+    if (forces.size() != impl_->lastOrder.size()) {
+        throw std::invalid_argument("DemSession::setCouplingForces: "
+            + std::to_string(forces.size()) + " forces for "
+            + std::to_string(impl_->lastOrder.size()) + " particles");
+    }
+    double** fc = impl_->fix->force();
+    for (std::size_t k = 0; k < forces.size(); ++k) {
+        for (int c = 0; c < 3; ++c) fc[impl_->lastOrder[k]][c] = forces[k][c];
+    }
+}
+
+void DemSession::command(const std::string& line)
+{
+    impl_->lmp->input->one(line.c_str());
+}
+
+long DemSession::totalParticles() const
+{
+    return static_cast<long>(impl_->lmp->atom->natoms);
+}
+
+}  // namespace bedflow::coupling

@@ -1,0 +1,59 @@
+// bedflow coupling: a LIGGGHTS instance hosted by the gas solver.
+//
+// No LIGGGHTS (or OpenFOAM) header leaks out of this interface: the solver's
+// translation units include it with OpenFOAM's flags. The instance runs on a
+// duplicate of the communicator it is given, with bedflow's styles
+// registered, reads the case's DEM input script, and exposes the local
+// particles and the coupling force fix.
+#pragma once
+
+#include "bedflow/coupling/exchange/ParticleExchange.hpp"
+
+#include <mpi.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace bedflow::coupling {
+
+class DemSession {
+public:
+    //- Creates LIGGGHTS on a duplicate of comm, reads inputScript (which
+    //  must define the particles and their integration; the session adds
+    //  the force fix `bedflowCouplingForce` itself). LIGGGHTS' screen output
+    //  goes to screenFile, its log to logFile. Throws std::runtime_error
+    //  with the reason when the script cannot be read.
+    DemSession(MPI_Comm comm, const std::string& inputScript,
+               const std::string& logFile, const std::string& screenFile);
+    ~DemSession();
+    DemSession(const DemSession&) = delete;
+    DemSession& operator=(const DemSession&) = delete;
+
+    //- The DEM time step [s] set by the script
+    double timeStep() const;
+
+    //- Advances the DEM by nSteps steps (the force fix applies the last
+    //  coupling forces on every step)
+    void run(long nSteps);
+
+    //- The local particles of this rank (those of group `group`)
+    std::vector<ParticleRecord> localParticles() const;
+
+    //- Sets the coupling force [N] of each local particle, in the order of
+    //  the last localParticles()
+    void setCouplingForces(const std::vector<std::array<double, 3>>& forces);
+
+    //- Executes one LIGGGHTS command (e.g. write_restart)
+    void command(const std::string& line);
+
+    //- Total particle count over all ranks
+    long totalParticles() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bedflow::coupling

@@ -1,0 +1,357 @@
+#include "demCoupling.H"
+
+#include "DemSession.hpp"
+#include "bedflow/coupling/drag/DragLaw.hpp"
+#include "bedflow/coupling/exchange/ParticleExchange.hpp"
+#include "bedflow/coupling/voidFraction/SubPoints.hpp"
+
+#include "fvcGrad.H"
+#include "mathematicalConstants.H"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace
+{
+const std::vector<::bedflow::coupling::SubPoint>& modelPoints(const Foam::word& name)
+{
+    return ::bedflow::coupling::subPoints
+    (
+        ::bedflow::coupling::voidFractionModelFromName(name)
+    );
+}
+}
+
+
+Foam::label Foam::bedflow::demCoupling::locate(const point& pt, label hint) const
+{
+    if (hint >= 0 && mesh_.pointInCell(pt, hint, polyMesh::CELL_TETS))
+    {
+        return hint;
+    }
+    return mesh_.findCell(pt, polyMesh::CELL_TETS);
+}
+
+
+Foam::bedflow::demCoupling::demCoupling
+(
+    const fvMesh& mesh,
+    const couplingProperties& props
+)
+:
+    mesh_(mesh),
+    props_(props),
+    ownsMpi_(false),
+    drag_(::bedflow::coupling::DragLawRegistry::builtIn().create(props.dragLaw)),
+    subPoints_(modelPoints(props.voidFraction)),
+    nDemSteps_(0)
+{
+    // Without -parallel OpenFOAM leaves MPI alone: LIGGGHTS needs it
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised)
+    {
+        MPI_Init(nullptr, nullptr);
+        ownsMpi_ = true;
+    }
+
+    const fileName caseDir = mesh.time().globalPath();
+    const fileName logDir = mesh.time().path();
+    try
+    {
+        dem_.reset
+        (
+            new ::bedflow::coupling::DemSession
+            (
+                MPI_COMM_WORLD,
+                caseDir/props.demInputScript,
+                logDir/"log.liggghts",
+                logDir/"screen.liggghts"
+            )
+        );
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(props)
+            << e.what() << " (liggghts/inputScript in " << props.name().c_str()
+            << ")" << exit(FatalIOError);
+    }
+
+    // The CFD step must hold a whole number of DEM steps
+    const scalar dtCfd = mesh.time().deltaTValue();
+    const scalar dtDem = dem_->timeStep();
+    const scalar ratio = dtCfd/dtDem;
+    nDemSteps_ = label(std::round(ratio));
+    if (nDemSteps_ < 1 || mag(ratio - nDemSteps_) > 1e-6*ratio)
+    {
+        FatalErrorInFunction
+            << "The CFD time step " << dtCfd << " s (deltaT in system/controlDict)"
+            << " is not a multiple of the DEM time step " << dtDem
+            << " s (timestep in " << props.demInputScript << "): their ratio is "
+            << ratio << ". Choose deltaT = N x " << dtDem << exit(FatalError);
+    }
+    if (mesh.time().controlDict().getOrDefault<bool>("adjustTimeStep", false))
+    {
+        FatalIOErrorInFunction(mesh.time().controlDict())
+            << "adjustTimeStep yes cannot be used with particles liggghts:"
+            << " the CFD step must stay a multiple of the DEM step"
+            << exit(FatalIOError);
+    }
+
+    // Cell search with tet decomposition builds its face decomposition with
+    // parallel transfers on first use: build it now, on every rank together,
+    // not later on whichever rank first holds a particle
+    (void)mesh.tetBasePtIs();
+    (void)mesh.cellTree();
+
+    // Each rank's CFD box, shared once
+    const boundBox bb(mesh.points(), false);
+    ::bedflow::coupling::Box box
+    {
+        {bb.min().x(), bb.min().y(), bb.min().z()},
+        {bb.max().x(), bb.max().y(), bb.max().z()}
+    };
+    if (mesh.nCells() == 0)
+    {
+        box = {{1, 1, 1}, {0, 0, 0}};   // empty: touches nothing
+    }
+    exchange_.reset(new ::bedflow::coupling::ParticleExchange(MPI_COMM_WORLD, box));
+
+    Info<< "demCoupling: LIGGGHTS from " << props.demInputScript << ", "
+        << dem_->totalParticles() << " particles, DEM step " << dtDem
+        << " s, " << nDemSteps_ << " DEM steps per CFD step, drag law "
+        << props.dragLaw << ", void fraction " << props.voidFraction << nl << endl;
+}
+
+
+Foam::bedflow::demCoupling::~demCoupling()
+{
+    dem_.reset();
+    exchange_.reset();
+    if (ownsMpi_)
+    {
+        MPI_Finalize();
+    }
+}
+
+
+void Foam::bedflow::demCoupling::evolve()
+{
+    dem_->run(nDemSteps_);
+    receive();
+}
+
+
+void Foam::bedflow::demCoupling::receive()
+{
+    const scalar L = props_.smoothingLength;
+    received_ = exchange_->toCfd(dem_->localParticles(), L);
+
+    const label nOutside = returnReduce(label(exchange_->outside().size()), sumOp<label>());
+    if (nOutside)
+    {
+        Warning
+            << "demCoupling: " << nOutside << " particles at time "
+            << mesh_.time().timeName() << " lie outside the mesh; they feel"
+            << " no gas and give none of their volume" << endl;
+    }
+
+    kernelStart_.setSize(label(received_.size()) + 1);
+    kernelCell_.clear();
+    kernelWeight_.clear();
+    forAll(received_, k)
+    {
+        kernelStart_[k] = kernelCell_.size();
+        const auto& q = received_[k];
+        const point c(q.position[0], q.position[1], q.position[2]);
+        const label tag = label(q.tag);
+        const label centre = locate(c, lastCell_.lookup(tag, -1));
+        if (centre >= 0)
+        {
+            lastCell_.set(tag, centre);
+        }
+        const scalar R = max(q.radius, L);
+        for (const auto& sp : subPoints_)
+        {
+            const point pt
+            (
+                c.x() + R*sp.offset[0], c.y() + R*sp.offset[1], c.z() + R*sp.offset[2]
+            );
+            const label celli = locate(pt, centre);
+            if (celli >= 0)
+            {
+                kernelCell_.append(celli);
+                kernelWeight_.append(sp.share);
+            }
+        }
+    }
+    kernelStart_.last() = kernelCell_.size();
+
+    // Kernel points outside the mesh (beyond a wall) give their weight to
+    // the others: the weights are renormalised with their sum over all CFD
+    // ranks, so that volume and drag are conserved
+    std::vector<double> partial(received_.size(), 0.0);
+    forAll(received_, k)
+    {
+        for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
+        {
+            partial[k] += kernelWeight_[j];
+        }
+    }
+    const std::vector<double> sum =
+        exchange_->scatter(exchange_->gather(partial, 1), 1);
+    forAll(received_, k)
+    {
+        for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
+        {
+            kernelWeight_[j] /= sum[k];
+        }
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField::Internal>
+Foam::bedflow::demCoupling::solidFraction() const
+{
+    tmp<volScalarField::Internal> talphap
+    (
+        new volScalarField::Internal
+        (
+            IOobject("alphaDem", mesh_.time().timeName(), mesh_),
+            mesh_,
+            dimensionedScalar(dimless, Zero)
+        )
+    );
+    scalarField& alphap = talphap.ref().field();
+    forAll(received_, k)
+    {
+        const scalar vp = 4.0/3.0*constant::mathematical::pi*pow3(received_[k].radius);
+        for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
+        {
+            alphap[kernelCell_[j]] += kernelWeight_[j]*vp;
+        }
+    }
+    alphap /= mesh_.V().field();
+    return talphap;
+}
+
+
+void Foam::bedflow::demCoupling::updateDrag
+(
+    const volScalarField& alphaf,
+    const volVectorField& U,
+    const volScalarField& nu,
+    volScalarField& Kd,
+    volVectorField& KdUp
+)
+{
+    // Partial kernel sums on this rank: weight (1 in all), alpha_f, nu, U
+    constexpr int width = 6;
+    std::vector<double> partial(width*received_.size(), 0.0);
+    forAll(received_, k)
+    {
+        double* s = &partial[width*k];
+        for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
+        {
+            const label celli = kernelCell_[j];
+            const scalar w = kernelWeight_[j];
+            s[0] += w;
+            s[1] += w*alphaf[celli];
+            s[2] += w*nu[celli];
+            s[3] += w*U[celli].x();
+            s[4] += w*U[celli].y();
+            s[5] += w*U[celli].z();
+        }
+    }
+    const std::vector<double> total = exchange_->gather(partial, width);
+
+    // On the particle's own DEM rank: the drag law with the kernel averages
+    const auto local = dem_->localParticles();
+    std::vector<double> Cp(local.size(), 0.0);
+    for (std::size_t i = 0; i < local.size(); ++i)
+    {
+        const double* s = &total[width*i];
+        if (s[0] <= 0)
+        {
+            continue;   // outside the mesh
+        }
+        const vector Ubar(s[3]/s[0], s[4]/s[0], s[5]/s[0]);
+        const vector Up(local[i].velocity[0], local[i].velocity[1], local[i].velocity[2]);
+        const scalar d = 2*local[i].radius;
+        const scalar af = s[1]/s[0];
+        const ::bedflow::coupling::DragInput in
+        {
+            af, mag(Ubar - Up), d, props_.rhoGas, s[2]/s[0]*props_.rhoGas
+        };
+        Cp[i] = af*drag_->beta(in)*constant::mathematical::pi/6*d*d*d;
+    }
+    const std::vector<double> CpReceived = exchange_->scatter(Cp, 1);
+
+    Kd.primitiveFieldRef() = 0;
+    KdUp.primitiveFieldRef() = Zero;
+    Cp_.setSize(label(received_.size()));
+    const scalarField& V = mesh_.V();
+    const scalar rho = props_.rhoGas;
+    forAll(received_, k)
+    {
+        Cp_[k] = CpReceived[k];
+        const auto& q = received_[k];
+        const vector Up(q.velocity[0], q.velocity[1], q.velocity[2]);
+        for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
+        {
+            const label celli = kernelCell_[j];
+            const scalar c = kernelWeight_[j]*Cp_[k]/(rho*V[celli]);
+            Kd[celli] += c;
+            KdUp[celli] += c*Up;
+        }
+    }
+    Kd.correctBoundaryConditions();
+    KdUp.correctBoundaryConditions();
+}
+
+
+void Foam::bedflow::demCoupling::sendForces
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& Kd,
+    const volVectorField& KdUp
+)
+{
+    const volVectorField gradp(fvc::grad(p));
+    const scalarField& V = mesh_.V();
+    const scalar rho = props_.rhoGas;
+    std::vector<std::array<double, 3>> forces(received_.size(), {0.0, 0.0, 0.0});
+    vector dragOnParticles(Zero), sourceOnGas(Zero);
+    forAll(received_, k)
+    {
+        const auto& q = received_[k];
+        const vector Up(q.velocity[0], q.velocity[1], q.velocity[2]);
+        const scalar vp = 4.0/3.0*constant::mathematical::pi*pow3(q.radius);
+        vector drag(Zero), gradpForce(Zero);
+        for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
+        {
+            const label celli = kernelCell_[j];
+            const scalar w = kernelWeight_[j];
+            drag += w*Cp_[k]*(U[celli] - Up);
+            gradpForce -= w*vp*rho*gradp[celli];
+        }
+        const vector F = drag + gradpForce;
+        forces[k] = {F.x(), F.y(), F.z()};
+        dragOnParticles += drag;
+    }
+    // What the gas equation removed, from its own fields:
+    // rho sum_cells (Kd U - KdUp) V
+    forAll(V, celli)
+    {
+        sourceOnGas -= rho*V[celli]*(Kd[celli]*U[celli] - KdUp[celli]);
+    }
+    reduce(dragOnParticles, sumOp<vector>());
+    reduce(sourceOnGas, sumOp<vector>());
+    Info<< "demCoupling: drag on particles " << dragOnParticles
+        << " N, momentum source on gas " << sourceOnGas << " N" << endl;
+
+    dem_->setCouplingForces(exchange_->toDem(forces));
+}

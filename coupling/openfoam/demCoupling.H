@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  bedflow: CFD-DEM of fines hold-up in packed beds
+-------------------------------------------------------------------------------
+Class
+    Foam::bedflow::demCoupling
+
+Description
+    Moving particles from a LIGGGHTS instance hosted on the solver's ranks.
+
+    Each particle is represented on the mesh by a kernel: the points of the
+    void-fraction model (centre: 1, divided: 48) inside a sphere of radius
+    R = max(r_p, smoothingLength), each with a weight w_j (sum 1). The same
+    weights spread the particle's volume (alpha_p) and its drag, and average
+    the gas velocity it sees. One coupling step (per CFD time step):
+      1. evolve(): the DEM advances deltaT/dt_DEM steps with the forces of
+         the previous step; each DEM rank sends its local particles to the
+         CFD ranks whose subdomain box the kernel touches;
+      2. solidFraction(): every CFD rank adds the weights of the kernel
+         points in its cells;
+      3. updateDrag(): the kernel averages of alpha_f and U are summed over
+         CFD ranks back on the particle's DEM rank, which evaluates the drag
+         law: C_p = alpha_f beta V_p [kg/s]; C_p goes back to the CFD ranks,
+         which add w_j C_p/(rho V_j) to Kd and w_j C_p U_p/(rho V_j) to KdUp;
+      4. sendForces(): after the gas solve each particle gets
+         sum_j w_j C_p (U_j - U_p) - V_p rho sum_j w_j grad(p)_j, with the
+         same solved U_j that multiply Kd in the gas equation: the momentum
+         exchanged is equal and opposite to round-off (reported each step).
+
+    Limits: kernel points outside the mesh (beyond a wall) give their weight
+    to the particle's other points; a particle with no point in the mesh
+    feels no gas and is counted and reported. The centre model with
+    smoothingLength 0 is the classic one-cell coupling, fit for particles
+    much smaller than cells (d_p/dx <= 0.1 keeps the particle's own gas
+    disturbance below 0.5 % of its settling speed, tutorials/validation/settling).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bedflow_demCoupling_H
+#define bedflow_demCoupling_H
+
+#include "volFields.H"
+#include "Map.H"
+#include "couplingProperties.H"
+
+#include <memory>
+#include <vector>
+
+namespace bedflow { namespace coupling {
+class DemSession; class ParticleExchange; class DragLaw; struct ParticleRecord; struct SubPoint;
+} }
+
+namespace Foam
+{
+namespace bedflow
+{
+
+class demCoupling
+{
+    const fvMesh& mesh_;
+    const couplingProperties& props_;
+    bool ownsMpi_;
+    std::unique_ptr<::bedflow::coupling::DemSession> dem_;
+    std::unique_ptr<::bedflow::coupling::ParticleExchange> exchange_;
+    std::unique_ptr<::bedflow::coupling::DragLaw> drag_;
+    const std::vector<::bedflow::coupling::SubPoint>& subPoints_;
+    label nDemSteps_;
+
+    //- Particles received in the last evolve()
+    std::vector<::bedflow::coupling::ParticleRecord> received_;
+
+    //- Kernel of each received particle on this rank (CSR): cells and
+    //  weights of its points that lie in local cells
+    labelList kernelStart_;
+    DynamicList<label> kernelCell_;
+    DynamicList<scalar> kernelWeight_;
+
+    //- Drag coefficient C_p [kg/s] per received particle
+    scalarField Cp_;
+
+    //- Last cell of each particle by tag, for tracking
+    Map<label> lastCell_;
+
+    label locate(const point& pt, label hint) const;
+
+public:
+
+    demCoupling(const fvMesh& mesh, const couplingProperties& props);
+    ~demCoupling();
+
+    //- DEM steps per CFD step
+    label nDemSteps() const { return nDemSteps_; }
+
+    //- Advance the DEM over one CFD step and receive the particles
+    void evolve();
+
+    //- Receive the DEM's current particles (no DEM steps)
+    void receive();
+
+    //- Solid volume fraction of the moving particles per local cell
+    tmp<volScalarField::Internal> solidFraction() const;
+
+    //- Drag coefficients from the current gas state (before the gas solve)
+    void updateDrag
+    (
+        const volScalarField& alphaf,
+        const volVectorField& U,
+        const volScalarField& nu,
+        volScalarField& Kd,
+        volVectorField& KdUp
+    );
+
+    //- Forces on the particles from the solved gas; sends them to the DEM.
+    //  Reports the sums of particle drag and of the gas source, which must
+    //  be equal and opposite.
+    void sendForces
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        const volScalarField& Kd,
+        const volVectorField& KdUp
+    );
+};
+
+} // End namespace bedflow
+} // End namespace Foam
+
+#endif

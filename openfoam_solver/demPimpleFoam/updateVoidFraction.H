@@ -1,0 +1,31 @@
+// alpha_f = 1 - (fixed bed, cached) - (moving particles), with the floor
+// checked per rank so that the message names a local cell
+
+{
+    scalarField& af = alphaf.primitiveFieldRef();
+    af = 1 - alphaBed.field();
+    if (dem)
+    {
+        af -= dem->solidFraction()().field();
+    }
+    const label celli = findMin(af);
+    if (celli >= 0 && af[celli] < coupling.alphaMin)
+    {
+        FatalErrorInFunction
+            << "alpha_f = " << af[celli] << " is below alphaMin "
+            << coupling.alphaMin << " (" << coupling.name().c_str()
+            << ") in cell " << celli << " at " << mesh.C()[celli]
+            << ", time " << runTime.timeName()
+            << ". The last written time is the last good state."
+            << " Use the divided void-fraction model or a coarser mesh."
+            << exit(FatalError);
+    }
+    alphaf.correctBoundaryConditions();
+    if (bed || dem)
+    {
+        Info<< "alpha_f min " << gMin(af) << ", mean "
+            << alphaf.weightedAverage(mesh.V()).value() << endl;
+    }
+}
+alphaff = fvc::interpolate(alphaf);
+alphaPhi = alphaff*phi;
