@@ -199,3 +199,12 @@ bedflow_bad_input(advisor_gas_missing_viscosity "fix adv all bedflow/advisor gas
 
 # Frozen-frozen pairs stay out of the neighbour lists (and in with exclude_pairs no)
 bedflow_lg_case(frozen_pairs_excluded check_frozen_pairs.py)
+bedflow_lg_case(inject_mass_flux_area check_inject.py ARGS --kind mass_flux --rate 5 --area 1e-4)
+
+# The advisor counts the shorter no-tension contact: at dt 4.8e-7 s the
+# fine-bed contact has 21.7 steps with tension, 18.7 without (refused)
+bedflow_bad_input(advisor_counts_no_tension_contact "fix bedfix bed bedflow/frozen\npair_style gran model voigt tangential history tension off\npair_coeff * *\nfix adv all bedflow/advisor impact_speed 1"
+  --var e=0.5 --var dt=4.8e-7 --expect "tension off), only 18.7 steps")
+bedflow_bad_input(advisor_passes_tension_contact "fix bedfix bed bedflow/frozen\nfix adv all bedflow/advisor impact_speed 1"
+  --var e=0.5 --var dt=4.8e-7 --must-run --expect "21.7" --forbid "REFUSED")
+bedflow_lg_case(sensor_planes_free_fall_2ranks check_sensors.py PARALLEL ARGS 2)

@@ -3,7 +3,8 @@ References: the requested rate x time (injected count, or mass, within one
 particle of it), exact conservation injected = present + escaped (counts
 exactly, mass to 1e-12 relative), and the last hold-up row recomputed here
 from the final positions with sphere-slice volumes (1e-9 relative).
-usage: check_inject.py EXE SCRATCH --kind count_rate|mass_rate --rate R --every T [--np N]"""
+usage: check_inject.py EXE SCRATCH --kind count_rate|mass_rate|mass_flux --rate R [--area A]
+       --every T [--np N]   (mass_flux: R is the flux in kg/(m2 s) over area A)"""
 import argparse
 import math
 
@@ -17,13 +18,16 @@ p.add_argument("--rate", type=float, required=True)
 p.add_argument("--every", type=float, default=0.0)
 p.add_argument("--steps", type=int, default=10000)
 p.add_argument("--np", type=int, default=1)
+p.add_argument("--area", type=float, default=0.0, help="inlet area [m2] for --kind mass_flux")
 a = p.parse_args()
+rate_words = "%r area %r" % (a.rate, a.area) if a.kind == "mass_flux" else a.rate
+rate = a.rate * a.area if a.kind == "mass_flux" else a.rate  # kg/s or 1/s
 
-demcase.run_liggghts(a.exe, a.scratch, "inject.in", {"rate": a.rate, "rateKind": a.kind, "every": a.every,
+demcase.run_liggghts(a.exe, a.scratch, "inject.in", {"rate": rate_words, "rateKind": a.kind, "every": a.every,
                                                       "steps": a.steps, "seed": 4711}, nprocs=a.np)
 rows = demcase.read_table_csv(a.scratch + "/post/massbalance.csv")
 t, injected, inbed, escaped, present, n_inj, n_bed, n_esc, n_present = rows[-1]
-requested = a.rate * t
+requested = rate * t
 m_big = 2500 * math.pi / 6 * 0.0005 ** 3
 failures = []
 if a.kind == "count_rate":

@@ -2,7 +2,8 @@
 --case inject: fines injection (inject.in, 0.03 s, few collisions): the same
   particles are injected (by seed, whatever the rank count) and the final
   positions and velocities agree within 1e-10 relative (of the box size / the
-  largest speed); the mass-balance rows are identical.
+  largest speed); the mass-balance rows are identical, the hold-up rows agree
+  to 1e-12 relative (the reduction sums in another order).
 --case pour: a pour settles into a bed (pour.in); the bed porosity (solid
   volume over the box cross-section times the bed height) agrees within 1 %
   (pours are chaotic, only the bulk property can agree).
@@ -34,13 +35,18 @@ if a.case == "inject":
         folder = "%s/np%d" % (a.scratch, np)
         demcase.run_liggghts(a.exe, folder, "inject.in", {"rate": 3000, "rateKind": "count_rate", "every": 0,
                                                           "steps": 3000, "seed": 4711, "dumpv": 1}, nprocs=np)
-        runs[np] = (atoms(folder + "/post/fines.dump"), open(folder + "/post/massbalance.csv").read())
+        runs[np] = (atoms(folder + "/post/fines.dump"), open(folder + "/post/massbalance.csv").read(),
+                    demcase.read_table_csv(folder + "/post/holdup.csv"))
     one, two = runs[1][0], runs[2][0]
     same_ids = sorted(one) == sorted(two)
     dx = max(abs(one[i][k] - two[i][k]) for i in one for k in range(3)) / 0.04 if same_ids else float("inf")
-    print("%d particles on 1 rank, %d on 2; max |dx| / box height = %.2e; mass balance rows %s"
-          % (len(one), len(two), dx, "identical" if runs[1][1] == runs[2][1] else "DIFFER"))
-    if not same_ids or dx > 1e-10 or runs[1][1] != runs[2][1] or len(one) < 50:
+    h1, h2 = runs[1][2], runs[2][2]
+    dh = max(abs(a - b) / max(abs(a), 1e-30) for r1, r2 in zip(h1, h2) for a, b in zip(r1, r2)) \
+        if len(h1) == len(h2) else float("inf")
+    print("%d particles on 1 rank, %d on 2; max |dx| / box height = %.2e; mass balance rows %s; "
+          "hold-up rows within %.1e relative (sums in another order)"
+          % (len(one), len(two), dx, "identical" if runs[1][1] == runs[2][1] else "DIFFER", dh))
+    if not same_ids or dx > 1e-10 or runs[1][1] != runs[2][1] or dh > 1e-12 or len(one) < 50:
         raise SystemExit("FAIL")
 else:
     por = {}

@@ -2,16 +2,18 @@
 (sensors.in) against free fall, t = sqrt(2 (h0 - z) / g), and the passing
 time between the planes; tolerance 1e-6 s (the integrator's own error at
 dt = 1e-5 s is ~g dt t ~ 1e-7 s).
-usage: check_sensors.py EXE SCRATCH"""
+usage: check_sensors.py EXE SCRATCH [NPROCS]  (2: the particles are spread
+over two ranks, the events gathered on rank 0)"""
 import math
 import sys
 
 import demcase
 
 exe, scratch = sys.argv[1], sys.argv[2]
+nprocs = int(sys.argv[3]) if len(sys.argv) > 3 else 1
 g, up, low = 9.81, 0.012, 0.004
 dt = 1e-5
-demcase.run_liggghts(exe, scratch, "sensors.in", {"dt": dt, "steps": 8000})
+demcase.run_liggghts(exe, scratch, "sensors.in", {"dt": dt, "steps": 8000}, nprocs=nprocs)
 rows = demcase.read_table_csv(scratch + "/post/sensors.csv")
 heights = {1: 0.020, 2: 0.025, 3: 0.030}
 worst = 0.0
