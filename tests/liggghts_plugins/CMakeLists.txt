@@ -118,6 +118,14 @@ bedflow_bad_input(frozen_group_all "fix bedfix all bedflow/frozen"
 bedflow_bad_input(frozen_but_integrated "fix bedfix bed bedflow/frozen\nfix nve2 all nve/sphere"
   --var e=0.5 --expect "fix nve/sphere (id nve2) integrates 1 frozen particles of group 'bed'")
 
+# the same against a mesh wall (a triangulated floor)
+foreach(e 0.5 0.92)
+  foreach(tension on off)
+    bedflow_lg_case(voigt_impact_mesh_e${e}_tension_${tension} check_impact.py
+      ARGS --partner mesh --e ${e} --tension ${tension})
+  endforeach()
+endforeach()
+
 # e = 1 conserves kinetic energy: (v_out/v_in)^2 within 0.1 %, i.e. e within 0.05 %
 foreach(partner wall sphere)
   bedflow_lg_case(voigt_impact_${partner}_e1_energy check_impact.py

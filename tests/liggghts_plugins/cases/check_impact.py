@@ -1,8 +1,9 @@
-"""Case test: one head-on impact with the voigt law (no gravity), measured
+"""Case test: one head-on impact with the voigt law (no gravity) against a
+primitive wall, a mesh wall or an equal sphere; measured
 restitution and contact duration against the exact solution of the linear
 spring-dashpot (demcase.impact_exact, from the law of the spec, section 1.1).
 
-usage: check_impact.py EXE SCRATCH --partner wall|sphere --e E --tension on|off
+usage: check_impact.py EXE SCRATCH --partner wall|mesh|sphere --e E --tension on|off
        [--K 100] [--steps-per-contact 200] [--tol-e 0.01] [--tol-t 0.02]
 Tolerances are relative; the integrator's own error at 200 steps per contact
 is well below them, at 20 steps it is reported (--report-only)."""
@@ -14,7 +15,7 @@ import demcase
 p = argparse.ArgumentParser()
 p.add_argument("exe")
 p.add_argument("scratch")
-p.add_argument("--partner", choices=["wall", "sphere"], required=True)
+p.add_argument("--partner", choices=["wall", "mesh", "sphere"], required=True)
 p.add_argument("--e", type=float, required=True)
 p.add_argument("--tension", choices=["on", "off"], required=True)
 p.add_argument("--K", type=float, default=100.0)
@@ -26,18 +27,20 @@ a = p.parse_args()
 
 d, rho, v0 = 0.0025, 2450.0, 1.0
 m = demcase.sphere_mass(d, rho)
-meff = m if a.partner == "wall" else m / 2.0
+meff = m / 2.0 if a.partner == "sphere" else m
 tension = a.tension == "on"
 e_exact, tc_exact = demcase.impact_exact(a.K, a.e, meff, tension)
 dt = tc_exact / a.steps_per_contact
-gap = 0.00025 if a.partner == "wall" else 0.0005   # surface gap at t = 0
-v_rel = v0 if a.partner == "wall" else 2 * v0
+gap = 0.0005 if a.partner == "sphere" else 0.00025   # surface gap at t = 0
+v_rel = 2 * v0 if a.partner == "sphere" else v0
 t_in = gap / v_rel
 steps = int(math.ceil((t_in + 1.5 * tc_exact + 5e-5) / dt))
 
 demcase.run_liggghts(a.exe, a.scratch, "impact.in", {
     "K": a.K, "e": a.e, "tension": a.tension, "dt": repr(dt), "partner": a.partner,
-    "steps": steps, "model": "voigt", "gamman": 0.0})
+    "steps": steps, "model": "voigt", "gamman": 0.0,
+    # on the mesh floor: well inside one facet, 6 mm from the shared edge
+    "x0": 0.005 if a.partner == "mesh" else 0.0, "y0": -0.004 if a.partner == "mesh" else 0.0})
 rows = demcase.read_table(a.scratch + "/impact.dat")
 t = [r[0] for r in rows]
 z = [r[1] for r in rows]
