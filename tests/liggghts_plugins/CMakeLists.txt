@@ -216,3 +216,9 @@ bedflow_bad_input(advisor_counts_no_tension_contact "fix bedfix bed bedflow/froz
 bedflow_bad_input(advisor_passes_tension_contact "fix bedfix bed bedflow/frozen\nfix adv all bedflow/advisor impact_speed 1"
   --var e=0.5 --var dt=4.8e-7 --must-run --expect "21.7" --forbid "REFUSED")
 bedflow_lg_case(sensor_planes_free_fall_2ranks check_sensors.py PARALLEL ARGS 2)
+
+# Every registered combination and setting runs (smoke: the fine falls onto the frozen sphere)
+bedflow_bad_input(runs_voigt_no_history "fix bedfix bed bedflow/frozen\nfix g all gravity 9.81 vector 0 0 -1\npair_style gran model voigt tangential no_history\npair_coeff * *"
+  --var e=0.5 --must-run --expect "Loop time")
+bedflow_bad_input(runs_voigt_settings "fix bedfix bed bedflow/frozen\nfix g all gravity 9.81 vector 0 0 -1\nfix kt all property/global kt peratomtypepair 2 2000 2000 2000 2000\npair_style gran model voigt tangential history tension off use_kt on tangential_damping off\npair_coeff * *"
+  --var e=0.5 --must-run --expect "Loop time")
