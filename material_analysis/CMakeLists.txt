@@ -23,6 +23,7 @@ set(BEDFLOW_MATERIAL_SOURCES
   src/BarSignal.cpp
   src/ShtbReduction.cpp
   src/ShtbSynth.cpp
+  src/SpecimenChain.cpp
   src/PochhammerChree.cpp
   src/Sensitivity.cpp
   src/GrayImage.cpp

@@ -2,6 +2,7 @@
 
 #include "bedflow/material/BarSignal.hpp"
 #include "bedflow/material/InputError.hpp"
+#include "bedflow/material/SpecimenChain.hpp"
 #include "bedflow/material/TensileTestSynth.hpp"
 
 #include <fmt/format.h>
@@ -58,62 +59,6 @@ std::vector<double> withRise(const std::vector<double>& x, double rise, double d
     return y;
 }
 
-class SpecimenChain {
-public:
-    SpecimenChain(const ShtbRig& rig, const SpecimenLaw& law, const ShtbSynthOptions& o)
-        : law_(law.law()), E_(law.elasticModulus * 1e6), A0_(rig.specimenArea()), T_(o.temperature),
-          elements_(o.specimenElements), le_(rig.gaugeLength / o.specimenElements),
-          mass_(law.density * o.specimenMassFactor * rig.specimenArea() * rig.gaugeLength / o.specimenElements),
-          Z_(rig.impedance()), u_(o.specimenElements + 1, 0.0), v_(o.specimenElements + 1, 0.0),
-          plastic_(o.specimenElements, 0.0), force_(o.specimenElements, 0.0),
-          pendingPlastic_(o.specimenElements, 0.0) {}
-
-    //- Advance by dt under the incident bar force NI [N] at the input face.
-    void step(double NI, double dt) {
-        for (int e = 0; e < elements_; ++e) force_[e] = elementForce(e, dt);
-        v_[0] = (force_[0] - 2.0 * NI) / Z_;
-        v_[elements_] = -force_[elements_ - 1] / Z_;
-        for (int j = 1; j < elements_; ++j) v_[j] += (force_[j] - force_[j - 1]) / mass_ * dt;
-        for (int j = 0; j <= elements_; ++j) u_[j] += v_[j] * dt;
-        for (int e = 0; e < elements_; ++e) plastic_[e] = pendingPlastic_[e];
-    }
-    double frontForce() const { return force_.front(); }
-    double backForce() const { return force_.back(); }
-    double strain() const { return (u_[elements_] - u_[0]) / (le_ * elements_); }
-    double strainRate() const { return (v_[elements_] - v_[0]) / (le_ * elements_); }
-
-private:
-    double elementForce(int e, double dt) {
-        const double stretch = 1.0 + (u_[e + 1] - u_[e]) / le_;
-        const double epsT = std::log(stretch);
-        const double ep = plastic_[e];
-        const double trial = E_ * (epsT - ep);
-        const double rate0 = law_.reference().strainRate;
-        double sigma = trial;
-        double dep = 0.0;
-        if (trial > 0 && trial > 1e6 * law_.flowStress(ep, rate0, T_)) {
-            // Solve E (epsT - ep - d) = sigma_JC(ep + d, d/dt) for d in log space.
-            double lo = std::log(rate0 * dt * 1e-3), hi = std::log(trial / E_);
-            for (int it = 0; it < 44; ++it) {
-                const double mid = 0.5 * (lo + hi);
-                const double d = std::exp(mid);
-                const double g = E_ * (epsT - ep - d) - 1e6 * law_.flowStress(ep + d, d / dt, T_);
-                (g > 0 ? lo : hi) = mid;
-            }
-            dep = std::exp(0.5 * (lo + hi));
-            sigma = E_ * (epsT - ep - dep);
-        }
-        pendingPlastic_[e] = ep + dep;
-        return sigma * A0_ / stretch;
-    }
-
-    JohnsonCookLaw law_;
-    double E_, A0_, T_;
-    int elements_;
-    double le_, mass_, Z_;
-    std::vector<double> u_, v_, plastic_, force_, pendingPlastic_;
-};
-
 double interpolateUniform(const std::vector<double>& x, double dt, double t) {
     const double s = t / dt;
     if (s <= 0) return x.front();
@@ -151,7 +96,7 @@ SyntheticShtbRecord synthesizeShtb(const ShtbRig& rig, const SpecimenLaw& law, c
     const LoveDispersion bar{c, o.dispersion ? rig.poissonRatio : 0.0, 0.5 * rig.diameter};
     const std::vector<double> incidentAtFace = propagate(flange, dt, Lin, bar);
 
-    SpecimenChain chain(rig, law, o);
+    SpecimenChain chain(rig, law, o.temperature, o.specimenElements, o.specimenMassFactor);
     std::vector<double> reflected(steps), transmitted(steps);
     SyntheticShtbRecord out;
     const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(o.samplingInterval / dt)));

@@ -13,7 +13,7 @@ SpecimenLaw SpecimenLaw::read(const std::string& file) {
     in.text("model", {"johnson-cook"}, "johnson-cook");
     SpecimenLaw s;
     s.parameters.A = in.number("A_MPa", 0.0, "MPa");
-    s.parameters.B = in.number("B_MPa", -1e300, "MPa");
+    s.parameters.B = in.number("B_MPa", 0.0, "MPa");
     s.parameters.n = in.number("n", 0.0);
     s.parameters.C = in.number("C", -1.0);
     s.parameters.m = in.number("m", 0.0);

@@ -113,6 +113,9 @@ TEST(JohnsonCookFit, StudyLawAtStudyConditionsRecoversABnCAndReportsMUnidentifia
 }
 
 TEST(JohnsonCookFit, SingleRateLeavesCHeldAndSaysSo) {
+    // 4340 steel (reference as above) at one rate, three temperatures: C has
+    // no information (its Jacobian column is zero) and must be held and
+    // named; m is still determined by the temperatures (10 %, the bar).
     const JohnsonCookParameters truth{792.0, 510.0, 0.26, 0.014, 1.03};
     const JohnsonCookReference ref{1.0, 294.0, 1793.0, BelowReference::Clamp};
     const auto curves = synthesizeCurves(JohnsonCookLaw(truth, ref), {1.0}, {294.0, 600.0, 900.0}, 0.01);

@@ -86,8 +86,10 @@ TEST(Shtb, ReductionOfSynthRecordReproducesLawWithinTwoPercent) {
 
 TEST(Shtb, HeavySpecimenIsFlaggedAsNotEquilibrated) {
     // Same rig and law; specimen mass x 400 (a heavy grip): the specimen's
-    // ends carry different forces for much of the pulse. The normal record
-    // above passes the same check, so this test can fail both ways.
+    // ends carry different forces for much of the pulse. Threshold: the
+    // default mean |1 - front/back| of 0.05 (normal records give ~0.02, this
+    // one ~0.25). The normal record above passes the same check, so this
+    // test can fail both ways.
     const ShtbRig rig = ShtbRig::study();
     ShtbSynthOptions o;
     o.seed = 8;
