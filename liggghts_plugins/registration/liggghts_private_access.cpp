@@ -15,18 +15,11 @@ namespace
 {
 
 using FixMap = std::map<std::string, FixCreator>;
-using ComputeMap = std::map<std::string, ComputeCreator>;
 
 struct FixMapTag
 {
     using type = FixMap* LAMMPS_NS::Modify::*;
     friend type memberPointer(FixMapTag);
-};
-
-struct ComputeMapTag
-{
-    using type = ComputeMap* LAMMPS_NS::Modify::*;
-    friend type memberPointer(ComputeMapTag);
 };
 
 template<class Tag, typename Tag::type Member>
@@ -36,18 +29,12 @@ struct ExportMember
 };
 
 template struct ExportMember<FixMapTag, &LAMMPS_NS::Modify::fix_map>;
-template struct ExportMember<ComputeMapTag, &LAMMPS_NS::Modify::compute_map>;
 
 }  // namespace
 
 void addFixStyle(LAMMPS_NS::Modify& modify, const std::string& keyword, FixCreator creator)
 {
     (*(modify.*memberPointer(FixMapTag{})))[keyword] = creator;
-}
-
-void addComputeStyle(LAMMPS_NS::Modify& modify, const std::string& keyword, ComputeCreator creator)
-{
-    (*(modify.*memberPointer(ComputeMapTag{})))[keyword] = creator;
 }
 
 }  // namespace bedflow

@@ -2,9 +2,6 @@
 #ifndef BEDFLOW_REGISTER_STYLES_H
 #define BEDFLOW_REGISTER_STYLES_H
 
-#include <string>
-#include <vector>
-
 namespace LAMMPS_NS
 {
 class LAMMPS;
@@ -14,12 +11,9 @@ namespace bedflow
 {
 
 //- Registers the rows of the style table (registration/style_table.cpp)
-//  into the contact-model, pair, wall, fix and compute factories of `lmp`.
+//  into the contact-model, pair, wall and fix factories of `lmp`.
 //  Call once per LIGGGHTS instance, before its input is read.
 void registerStyles(LAMMPS_NS::LAMMPS* lmp);
-
-//- The keywords of the style table, in table order, for messages and docs.
-std::vector<std::string> registeredStyleKeywords();
 
 }  // namespace bedflow
 

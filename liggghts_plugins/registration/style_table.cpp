@@ -1,6 +1,6 @@
 // THE registration table of bedflow's LIGGGHTS styles: one row per style,
 // keyword and creator (after LAMMPS' gran_sub_mod_register.cpp).  Adding a
-// contact law, a fix or a compute is one header plus one row here.
+// contact law or a fix is one header plus one row here.
 //
 // Contact models are compiled per combination (normal x tangential x
 // cohesion x rolling x surface), so every combination an input may use has
@@ -32,6 +32,7 @@
 #include "fix_wall_gran_base.h"
 
 #include <cstdint>
+#include <cstdlib>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -51,8 +52,7 @@ enum class StyleFamily
     NormalModel,          //- keyword after `model`
     RollingModel,         //- keyword after `rolling_friction`
     GranularCombination,  //- a compiled pair_style gran / fix wall/gran variant
-    Fix,                  //- a fix style
-    Compute               //- a compute style
+    Fix                   //- a fix style
 };
 
 struct StyleRow
@@ -221,7 +221,7 @@ std::string describeCombination(std::int64_t hash)
     }
     msg << " (add a row to liggghts_plugins/registration/style_table.cpp)";
     lmp->error->all(FLERR, msg.str().c_str());
-    throw;  // not reached: error->all ends the run
+    std::abort();  // not reached: error->all ends the run
 }
 
 PairStyles::IGranularPairStyle* refusePair(LAMMPS* lmp, LAMMPS_NS::PairGran*, std::int64_t hash)
@@ -264,7 +264,7 @@ void addRefusals()
 void registerStyles(LAMMPS* lmp)
 {
     // Contact models live in process-wide LIGGGHTS factories: fill them once
-    // per process.  Fixes and computes belong to each LIGGGHTS instance.
+    // per process.  Fixes belong to each LIGGGHTS instance.
     static std::once_flag contactModelsAdded;
     std::call_once(contactModelsAdded, [lmp]() {
         for (const StyleRow& row : styleTable)
@@ -279,21 +279,11 @@ void registerStyles(LAMMPS* lmp)
     });
     for (const StyleRow& row : styleTable)
     {
-        if (row.family == StyleFamily::Fix || row.family == StyleFamily::Compute)
+        if (row.family == StyleFamily::Fix)
         {
             row.add(lmp, row);
         }
     }
-}
-
-std::vector<std::string> registeredStyleKeywords()
-{
-    std::vector<std::string> keywords;
-    for (const StyleRow& row : styleTable)
-    {
-        keywords.emplace_back(row.keyword);
-    }
-    return keywords;
 }
 
 }  // namespace bedflow
