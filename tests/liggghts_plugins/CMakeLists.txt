@@ -222,3 +222,5 @@ bedflow_bad_input(runs_voigt_no_history "fix bedfix bed bedflow/frozen\nfix g al
   --var e=0.5 --must-run --expect "Loop time")
 bedflow_bad_input(runs_voigt_settings "fix bedfix bed bedflow/frozen\nfix g all gravity 9.81 vector 0 0 -1\nfix kt all property/global kt peratomtypepair 2 2000 2000 2000 2000\npair_style gran model voigt tangential history tension off use_kt on tangential_damping off\npair_coeff * *"
   --var e=0.5 --must-run --expect "Loop time")
+bedflow_lg_case(ranks_1v2_drop_on_frozen_sphere check_ranks.py PARALLEL
+  ARGS --case drop --tutorial ${PROJECT_SOURCE_DIR}/tutorials/orifice/restitution)

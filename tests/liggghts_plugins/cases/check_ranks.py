@@ -4,10 +4,13 @@
   positions and velocities agree within 1e-10 relative (of the box size / the
   largest speed); the mass-balance rows are identical, the hold-up rows agree
   to 1e-12 relative (the reduction sums in another order).
+--case drop: the restitution drop onto a frozen sphere (tutorial
+  orifice/restitution, from 40 mm, starting on the other rank): the same trajectory trace on 1 and 2
+  ranks within 1e-10 relative, the frozen sphere bitwise still on both.
 --case pour: a pour settles into a bed (pour.in); the bed porosity (solid
   volume over the box cross-section times the bed height) agrees within 1 %
   (pours are chaotic, only the bulk property can agree).
-usage: check_ranks.py EXE SCRATCH --case inject|pour"""
+usage: check_ranks.py EXE SCRATCH --case inject|pour|drop [--tutorial DIR]"""
 import argparse
 import math
 
@@ -16,7 +19,8 @@ import demcase
 p = argparse.ArgumentParser()
 p.add_argument("exe")
 p.add_argument("scratch")
-p.add_argument("--case", choices=["inject", "pour"], required=True)
+p.add_argument("--case", choices=["inject", "pour", "drop"], required=True)
+p.add_argument("--tutorial", default="")
 a = p.parse_args()
 
 
@@ -47,6 +51,30 @@ if a.case == "inject":
           "hold-up rows within %.1e relative (sums in another order)"
           % (len(one), len(two), dx, "identical" if runs[1][1] == runs[2][1] else "DIFFER", dh))
     if not same_ids or dx > 1e-10 or runs[1][1] != runs[2][1] or dh > 1e-12 or len(one) < 50:
+        raise SystemExit("FAIL")
+elif a.case == "drop":
+    import os
+    import shutil
+    traces = {}
+    for np in (1, 2):
+        folder = "%s/np%d" % (a.scratch, np)
+        shutil.rmtree(folder, ignore_errors=True)
+        os.makedirs(folder)
+        shutil.copy(os.path.join(a.tutorial, "DEM", "in.drop"), folder)
+        # from 40 mm the fine starts on the upper rank (the box splits at z = 0.04)
+        demcase.run_liggghts(a.exe, folder, "in.drop", {"height": 0.04}, nprocs=np, wipe=False)
+        traces[np] = demcase.read_table(folder + "/drop.dat")
+        before = open(folder + "/coarse_before.dump").read().split("ITEM: ATOMS")[1]
+        after = open(folder + "/coarse_after.dump").read().split("ITEM: ATOMS")[1]
+        if before != after:
+            raise SystemExit("FAIL: the frozen sphere moved on %d rank(s)" % np)
+    t1, t2 = traces[1], traces[2]
+    scale = max(abs(r[2]) for r in t1)
+    worst = max(abs(x - y) for r1, r2 in zip(t1, t2) for x, y in zip(r1[1:3], r2[1:3])) / scale \
+        if len(t1) == len(t2) else float("inf")
+    print("drop on 1 and 2 ranks: %d trace rows, max difference %.2e (relative to the impact speed)"
+          % (len(t1), worst))
+    if worst > 1e-10 or len(t1) < 100:
         raise SystemExit("FAIL")
 else:
     por = {}
