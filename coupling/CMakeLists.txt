@@ -3,6 +3,7 @@
 add_library(bedflow_coupling SHARED
     core/src/drag/DragLaw.cpp
     core/src/drag/SingleSphereLaws.cpp
+    core/src/drag/DenseLaws.cpp
     core/src/drag/DragLawRegistry.cpp
     core/src/voidFraction/SubPoints.cpp
     core/src/exchange/ParticleExchange.cpp

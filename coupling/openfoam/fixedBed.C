@@ -104,11 +104,11 @@ Foam::bedflow::fixedBed::fixedBed
         << ", drag law " << props.dragLaw << nl;
     if (nOutside_)
     {
-        Warning
-            << "fixedBed: " << nOutside_ << " particles lie partly or wholly"
+        // Expected for periodic images of beads that straddle a side
+        Info<< "fixedBed: " << nOutside_ << " particles lie partly or wholly"
             << " outside the mesh; their outside volume ("
             << constant::mathematical::pi/6*lostVolume << " m3) is not counted"
-            << endl;
+            << nl;
     }
 }
 

@@ -68,3 +68,30 @@ set_tests_properties(case.validation.settling.smoke.np2 PROPERTIES
     LABELS "case;parallel" FIXTURES_SETUP settlingNp2 TIMEOUT 300)
 set_tests_properties(case.validation.settling.np1VsNp2 PROPERTIES
     LABELS "case;parallel" FIXTURES_REQUIRED "settlingNp1;settlingNp2" TIMEOUT 60)
+
+# Ergun through a DEM-poured bed (poured by liggghts-bedflow, then fixed):
+# Gidaspow within 5 %, Koch-Hill and Beetstra within 20 %, momentum balance
+# within 1 % (the tutorial's own checks); 1, 2 and 4 ranks (4 oversubscribed)
+# give the same inlet pressure history within 1e-8.
+set(ERGUN ${CASE_WORK}/ergun)
+add_test(NAME case.validation.ergun.quick
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh tutorials/validation/ergun ${ERGUN}/quick)
+set_tests_properties(case.validation.ergun.quick PROPERTIES LABELS "case" TIMEOUT 900)
+foreach(np 1 2 4)
+  if(np EQUAL 1)
+    set(args --smoke)
+  else()
+    set(args --smoke -np ${np})
+  endif()
+  add_test(NAME case.validation.ergun.smoke.np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh tutorials/validation/ergun ${ERGUN}/np${np} ${args})
+  set_tests_properties(case.validation.ergun.smoke.np${np} PROPERTIES
+      LABELS "case;parallel" FIXTURES_SETUP ergunNp${np} TIMEOUT 600)
+endforeach()
+foreach(np 2 4)
+  add_test(NAME case.validation.ergun.np1VsNp${np}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py inletPressure
+                   ${ERGUN}/np1/runs/U0.88_Gidaspow ${ERGUN}/np${np}/runs/U0.88_Gidaspow 1e-8)
+  set_tests_properties(case.validation.ergun.np1VsNp${np} PROPERTIES
+      LABELS "case;parallel" FIXTURES_REQUIRED "ergunNp1;ergunNp${np}" TIMEOUT 60)
+endforeach()

@@ -7,6 +7,9 @@
       from the solver's own fields (rho sum_cells (Kd U - KdUp) V). They must
       be equal and opposite to round-off: |drag + source| <= 1e-12 |drag|
       + 1e-20 N, on every step.
+  check_coupling.py inletPressure RUN_A RUN_B TOL
+      The inlet pressure histories (postProcessing/inletPressure) of two runs
+      agree at every time step within TOL, relative to the largest value.
   check_coupling.py trajectories RUN_A RUN_B TOL
       The particle trajectories (particle.dat: t z vz) of two runs of the same
       case (e.g. 1 and 2 MPI ranks) agree at every sample within TOL,
@@ -45,9 +48,27 @@ def trajectories(a, b, tol):
     if worst > tol:
         sys.exit(1)
 
+def inlet_pressure(a, b, tol):
+    def rows(run):
+        f = sorted(pathlib.Path(run).glob("postProcessing/inletPressure/*/*.dat"))
+        if not f:
+            sys.exit(f"inletPressure: no postProcessing/inletPressure in {run}")
+        return [[float(v) for v in l.split()] for l in f[-1].read_text().splitlines()
+                if l and not l.startswith("#")]
+    ra, rb = rows(a), rows(b)
+    if len(ra) != len(rb) or not ra:
+        sys.exit(f"inletPressure: {len(ra)} steps in {a}, {len(rb)} in {b}")
+    scale = max(abs(r[1]) for r in ra) or 1.0
+    worst = max(abs(x[1] - y[1]) for x, y in zip(ra, rb)) / scale
+    print(f"inletPressure: {len(ra)} steps, largest relative difference {worst:.2e} (tolerance {tol:g})")
+    if worst > tol:
+        sys.exit(1)
+
 if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[1] == "momentum":
         momentum(sys.argv[2])
+    elif len(sys.argv) == 5 and sys.argv[1] == "inletPressure":
+        inlet_pressure(sys.argv[2], sys.argv[3], float(sys.argv[4]))
     elif len(sys.argv) == 5 and sys.argv[1] == "trajectories":
         trajectories(sys.argv[2], sys.argv[3], float(sys.argv[4]))
     else:

@@ -78,6 +78,64 @@ TEST(DragLaws, UnknownNameListsValidOnes)
     } catch (const std::invalid_argument& e) {
         const std::string msg = e.what();
         EXPECT_NE(msg.find("Unknown drag law type Gidaspov"), std::string::npos) << msg;
-        EXPECT_NE(msg.find("Ergun, Gidaspow, SchillerNaumann, WenYu"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("Beetstra, DiFelice, Ergun, Gidaspow, GidaspowBlended, KochHill, SchillerNaumann, WenYu"),
+                  std::string::npos) << msg;
     }
+}
+
+// ---------------------------------------------------------------- dense laws
+// References:
+//  - creeping dilute limit: Stokes' law (every law must reduce to it);
+//  - creeping dense limit: Carman-Kozeny, dp/dz = 180 mu phi^2 U/(eps^3 d^2)
+//    (Carman 1937), which Koch-Hill reproduces exactly for phi >= 0.4 and
+//    Beetstra within 1 % at phi = 0.6 (its Stokes-flow fit);
+//  - Di Felice at alpha_f = 1: a single sphere with Dallavalle's
+//    C_D = (0.63 + 4.8/sqrt(Re))^2, evaluated by hand at Re = 100
+//    (C_D = 1.2321).
+
+TEST(DenseDragLaws, CreepingDiluteLimitIsStokes)
+{
+    const DragInput in{1.0 - 1e-9, 1e-6, 1e-4, rho, mu};  // Re = 6.7e-6
+    const double stokes = 3.0 * M_PI * mu * in.diameter * in.slipSpeed;
+    for (const char* name : {"KochHill", "Beetstra"}) {
+        const double f = laws().create(name)->forceMagnitude(in);
+        EXPECT_NEAR(f / stokes, 1.0, 2e-3) << name;
+    }
+    // The arctan blend keeps a weight 1/2 - arctan(52.5)/pi = 0.6 % on Ergun
+    // at alpha_f = 1, whose creeping beta vanishes there: 0.994 of Stokes.
+    const double f = laws().create("GidaspowBlended")->forceMagnitude(in);
+    EXPECT_NEAR(f / stokes, 1.0 - (0.5 - std::atan(52.5) / M_PI), 2e-3);
+}
+
+TEST(DenseDragLaws, CreepingDenseLimitIsCarmanKozeny)
+{
+    const double eps = 0.4, d = 1e-3, Us = 1e-6;  // Re_s ~ 7e-5
+    const DragInput in{eps, Us / eps, d, rho, mu};
+    const double vp = M_PI * d * d * d / 6.0;
+    const double carman = 180.0 * mu * (1 - eps) * (1 - eps) * Us / (eps * eps * eps * d * d);
+    for (const auto& [name, tol] : {std::pair{"KochHill", 1e-6}, std::pair{"Beetstra", 1e-2}}) {
+        // drag per bed volume balances alpha_f dp/dz
+        const double drag = laws().create(name)->forceMagnitude(in) * (1 - eps) / vp;
+        EXPECT_NEAR(drag / (eps * carman), 1.0, tol) << name;
+    }
+}
+
+TEST(DenseDragLaws, DiFeliceSingleSphereIsDallavalle)
+{
+    const DragInput in{1.0, 1.5, 1e-3, rho, mu};  // Re = 100
+    const double cdDallavalle = 1.2321;  // (0.63 + 4.8/sqrt(100))^2 = 1.11^2
+    const double expected = 0.5 * cdDallavalle * rho * M_PI * 1e-6 / 4.0 * 1.5 * 1.5;
+    EXPECT_NEAR(laws().create("DiFelice")->forceMagnitude(in) / expected, 1.0, 1e-9);
+}
+
+TEST(DenseDragLaws, BlendedGidaspowIsContinuousAndMatchesEachSideAwayFromTheSwitch)
+{
+    const auto blended = laws().create("GidaspowBlended");
+    const auto ergun = laws().create("Ergun");
+    const auto wenYu = laws().create("WenYu");
+    auto at = [](double af) { return DragInput{af, 0.5, 5e-4, rho, mu}; };
+    // no jump across 0.8: neighbouring values within 1 % of each other
+    EXPECT_NEAR(blended->beta(at(0.8001)) / blended->beta(at(0.7999)), 1.0, 1e-2);
+    EXPECT_NEAR(blended->beta(at(0.4)) / ergun->beta(at(0.4)), 1.0, 1e-2);
+    EXPECT_NEAR(blended->beta(at(0.99)) / wenYu->beta(at(0.99)), 1.0, 1e-2);
 }
