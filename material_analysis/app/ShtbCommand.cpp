@@ -135,7 +135,7 @@ void addShtb(CLI::App& app) {
     auto s = std::make_shared<ShtbSettings>();
     CLI::App* sub = app.add_subcommand("shtb", "Reduce split Hopkinson tensile bar gauge records");
     sub->add_option("--record", s->record, "CSV: time_s and one column per rig gauge")->required();
-    sub->add_option("--rig", s->rig, "rig JSON (see ShtbRig.hpp)")->required();
+    sub->add_option("--rig", s->rig, "rig JSON (keys: docs/material-analysis.md; example: tutorials/material/sus821l1/inputs/rig.json)")->required();
     sub->add_option("--out", s->out, "CSV of strain, strain rate, stresses, equilibrium")->required();
     sub->add_option("--summary", s->summary, "JSON: mean plastic strain rate, equilibrium, offsets, warnings");
     sub->add_option("--signal", s->signal, "strain (signed, tension positive) or voltage (bridge in the rig file)")
@@ -153,7 +153,7 @@ void addShtbSynth(CLI::App& synth) {
     auto s = std::make_shared<ShtbSynthSettings>();
     CLI::App* sub = synth.add_subcommand("shtb", "Gauge records of a split Hopkinson tensile bar test");
     sub->add_option("--law", s->law, "law JSON")->required();
-    sub->add_option("--rig", s->rig, "rig JSON (with striker and bar lengths)")->required();
+    sub->add_option("--rig", s->rig, "rig JSON (with striker and bar lengths; example: tutorials/material/sus821l1/inputs/rig.json)")->required();
     sub->add_option("--temperature", s->options.temperature, "test temperature [K]")->required();
     sub->add_option("--out", s->out, "record CSV")->required();
     sub->add_option("--truth", s->truth, "CSV of what the simulated specimen did");

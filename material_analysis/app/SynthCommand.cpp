@@ -52,7 +52,7 @@ void addSynth(CLI::App& app) {
     synth->require_subcommand(1);
     auto s = std::make_shared<QuasiStaticSettings>();
     CLI::App* qs = synth->add_subcommand("quasi-static", "A quasi-static tensile test (engineering curve)");
-    qs->add_option("--law", s->law, "law JSON (see SpecimenLaw.hpp)")->required();
+    qs->add_option("--law", s->law, "law JSON (keys: docs/material-analysis.md; example: tutorials/material/sus821l1/inputs/law.json)")->required();
     qs->add_option("--strain-rate", s->options.strainRate, "true strain rate [1/s]")->required();
     qs->add_option("--temperature", s->options.temperature, "test temperature [K]")->required();
     qs->add_option("--out", s->out, "CSV engineering_strain,engineering_stress_MPa")->required();
