@@ -6,6 +6,7 @@
 #include "registration/register_styles.h"
 
 #include "atom.h"
+#include "group.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
@@ -29,10 +30,12 @@ struct DemSession::Impl {
     LAMMPS_NS::LAMMPS* lmp = nullptr;
     bedflow::FixCouplingForce* fix = nullptr;
     std::vector<int> lastOrder;  //!< local indices of the last localParticles()
+    int groupbit = 1;            //!< the coupled group
 };
 
 DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
-                       const std::string& logFile, const std::string& screenFile)
+                       const std::string& logFile, const std::string& screenFile,
+                       const std::string& group)
 : impl_(std::make_unique<Impl>())
 {
     if (!std::ifstream(inputScript)) {
@@ -46,7 +49,12 @@ DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
     bedflow::registerStyles(impl_->lmp);
     bedflow::addFixStyle(*impl_->lmp->modify, "bedflow/couplingForce", &createCouplingForce);
     impl_->lmp->input->file(inputScript.c_str());
-    impl_->lmp->input->one("fix bedflowCoupling all bedflow/couplingForce");
+    if (impl_->lmp->group->find(group.c_str()) < 0) {
+        throw std::runtime_error("the DEM input script " + inputScript
+                                 + " defines no group '" + group + "' to couple");
+    }
+    impl_->lmp->input->one(("fix bedflowCoupling " + group + " bedflow/couplingForce").c_str());
+    impl_->groupbit = impl_->lmp->group->bitmask[impl_->lmp->group->find(group.c_str())];
     const int ifix = impl_->lmp->modify->find_fix("bedflowCoupling");
     impl_->fix = static_cast<bedflow::FixCouplingForce*>(impl_->lmp->modify->fix[ifix]);
     // The first run's setup resets a new per-atom property to its defaults:
@@ -76,6 +84,9 @@ std::vector<ParticleRecord> DemSession::localParticles() const
     std::vector<ParticleRecord> out;
     impl_->lastOrder.clear();
     for (int i = 0; i < atom->nlocal; ++i) {
+        if (!(atom->mask[i] & impl_->groupbit)) {
+            continue;
+        }
         const double r = atom->radius[i];
         const double volume = 4.0 / 3.0 * M_PI * r * r * r;
         out.push_back({{atom->x[i][0], atom->x[i][1], atom->x[i][2]},
@@ -106,7 +117,7 @@ void DemSession::command(const std::string& line)
 
 long DemSession::totalParticles() const
 {
-    return static_cast<long>(impl_->lmp->atom->natoms);
+    return static_cast<long>(impl_->lmp->group->count(impl_->lmp->group->find("all")));
 }
 
 }  // namespace bedflow::coupling

@@ -25,8 +25,12 @@ public:
     //  the force fix `bedflowCouplingForce` itself). LIGGGHTS' screen output
     //  goes to screenFile, its log to logFile. Throws std::runtime_error
     //  with the reason when the script cannot be read.
+    //  Only the particles of `group` (a LIGGGHTS group defined by the
+    //  script, "all" by default) are coupled: a frozen bed whose gas side
+    //  is a cached fixed bed stays out of the exchange.
     DemSession(MPI_Comm comm, const std::string& inputScript,
-               const std::string& logFile, const std::string& screenFile);
+               const std::string& logFile, const std::string& screenFile,
+               const std::string& group = "all");
     ~DemSession();
     DemSession(const DemSession&) = delete;
     DemSession& operator=(const DemSession&) = delete;
@@ -38,7 +42,7 @@ public:
     //  coupling forces on every step)
     void run(long nSteps);
 
-    //- The local particles of this rank (those of group `group`)
+    //- The local coupled particles of this rank (those of the group)
     std::vector<ParticleRecord> localParticles() const;
 
     //- Sets the coupling force [N] of each local particle, in the order of

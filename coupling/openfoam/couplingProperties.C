@@ -101,8 +101,9 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     if (particles == "liggghts")
     {
         const dictionary& dem = subDict("liggghts");
-        checkKeys(dem, wordList({"inputScript"}));
+        checkKeys(dem, wordList({"inputScript", "group"}));
         demInputScript = dem.get<fileName>("inputScript");
+        demGroup = dem.getOrDefault<word>("group", "all");
         smoothingLength = getOrDefault<scalar>("smoothingLength", 0);
         if (!(smoothingLength >= 0))
         {

@@ -24,7 +24,9 @@ Description
     liggghts                        // for particles liggghts
     {
         inputScript "in.liggghts";  // DEM input script, relative to the case
-    }
+        group       fines;          // optional: the coupled LIGGGHTS group
+    }                               // (default all; a frozen bed given as
+                                    // fixedBed stays out of the exchange)
     smoothingLength 0;              // liggghts only, optional [m]: spread each
                                     // particle's volume and drag over a sphere
                                     // of this radius (0: off)
@@ -73,6 +75,9 @@ public:
 
     //- DEM input script, relative to the case (particles liggghts)
     fileName demInputScript;
+
+    //- The coupled LIGGGHTS group (particles liggghts)
+    word demGroup;
 
     explicit couplingProperties(const fvMesh& mesh);
 

@@ -68,7 +68,8 @@ Foam::bedflow::demCoupling::demCoupling
                 MPI_COMM_WORLD,
                 caseDir/props.demInputScript,
                 logDir/"log.liggghts",
-                logDir/"screen.liggghts"
+                logDir/"screen.liggghts",
+                props.demGroup
             )
         );
     }
@@ -120,7 +121,8 @@ Foam::bedflow::demCoupling::demCoupling
     exchange_.reset(new ::bedflow::coupling::ParticleExchange(MPI_COMM_WORLD, box));
 
     Info<< "demCoupling: LIGGGHTS from " << props.demInputScript << ", "
-        << dem_->totalParticles() << " particles, DEM step " << dtDem
+        << dem_->totalParticles() << " particles (coupled group "
+        << props.demGroup << "), DEM step " << dtDem
         << " s, " << nDemSteps_ << " DEM steps per CFD step, drag law "
         << props.dragLaw << ", void fraction " << props.voidFraction << nl << endl;
 }

@@ -95,3 +95,8 @@ foreach(np 2 4)
   set_tests_properties(case.validation.ergun.np1VsNp${np} PROPERTIES
       LABELS "case;parallel" FIXTURES_REQUIRED "ergunNp1;ergunNp${np}" TIMEOUT 60)
 endforeach()
+
+# Packed-bed tutorials (their own file)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packedBed.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/packedBed.cmake)
+endif()

@@ -53,6 +53,7 @@ checkC dtNotMultiple  's/^deltaT .*/deltaT 2.5e-5;/' "The CFD time step 2.5e-05 
 checkC adjustTimeStep 's/^adjustTimeStep .*/adjustTimeStep yes;/' "adjustTimeStep yes cannot be used with particles liggghts"
 check missingScript   's/in.liggghts/in.missing/' "cannot read the DEM input script .*in.missing"
 check negativeSmoothing 's/^smoothingLength .*/smoothingLength -1;/' "smoothingLength -1 .* must be >= 0"
+check missingGroup    's/inputScript "in.liggghts";/&\n    group fines;/' "defines no group 'fines' to couple"
 check unknownDemKey   's/inputScript "in.liggghts";/&\n    screen on;/' "Unknown key 'screen' in .*liggghts"
 
 [ $fails -eq 0 ]
