@@ -57,15 +57,18 @@ void runShtb(ShtbSettings& s) {
         "engineering_strain_1wave = integral of strain_rate_1wave_per_s = -(2c/l) eps_R",
         "stress_back_face_MPa = E A eps_T / A0; stress_front_face_MPa = E A (eps_I + eps_R) / A0; "
         "stress_mean_MPa = E A (eps_I + eps_R + eps_T) / (2 A0)",
+        "stress_front_face_lowpass_MPa = stress_front_face_MPa low-passed (zero phase) at " +
+            std::to_string(s.options.equilibriumCutoff) + " Hz, as used for the equilibrium check",
         "equilibrium_ratio = front/back face force (low-passed); 0 where the back-face force is below 10 % of its peak",
         std::string("dispersion correction: ") + (s.dispersionCorrection ? "Pochhammer-Chree first mode" : "off") +
             "; low-pass " + std::to_string(s.options.lowPassCutoff) + " Hz (zero-phase)"};
     writeCsv(s.out, comments,
              {"time_s", "engineering_strain", "engineering_strain_1wave", "strain_rate_per_s", "strain_rate_1wave_per_s",
-              "stress_back_face_MPa", "stress_front_face_MPa", "stress_mean_MPa", "equilibrium_ratio",
+              "stress_back_face_MPa", "stress_front_face_MPa", "stress_mean_MPa", "stress_front_face_lowpass_MPa",
+              "equilibrium_ratio",
               "incident_strain", "reflected_strain", "transmitted_strain"},
              {&r.time, &r.strain, &r.strain1Wave, &r.strainRate, &r.strainRate1Wave, &r.stressBack, &r.stressFront,
-              &r.stressMean, &r.equilibriumRatio, &r.incident, &r.reflected, &r.transmitted});
+              &r.stressMean, &r.stressFrontLowPass, &r.equilibriumRatio, &r.incident, &r.reflected, &r.transmitted});
 
     nlohmann::json j;
     j["record"] = s.record;
@@ -94,8 +97,9 @@ void runShtb(ShtbSettings& s) {
               << (r.equilibrated ? " (equilibrated)" : " (NOT equilibrated)") << '\n';
     if (!s.plot.empty())
         plotPng(s.plot, "SHTB " + s.record, "engineering strain [-]", "engineering stress [MPa]",
-                {{"back face E A eT/A0", r.strain, r.stressBack, false},
-                 {"front face E A (eI+eR)/A0", r.strain, r.stressFront, false}});
+                {{"front face E A (eI+eR)/A0, raw", r.strain, r.stressFront, false},
+                 {"front face, low-passed (equilibrium check)", r.strain, r.stressFrontLowPass, false},
+                 {"back face E A eT/A0", r.strain, r.stressBack, false}});
 }
 
 struct ShtbSynthSettings {

@@ -148,7 +148,8 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
 
     // Force equilibrium on low-passed face forces.
     const std::vector<double> back = zeroPhaseLowPass(r.stressBack, o.equilibriumCutoff, sampling);
-    const std::vector<double> front = zeroPhaseLowPass(r.stressFront, o.equilibriumCutoff, sampling);
+    r.stressFrontLowPass = zeroPhaseLowPass(r.stressFront, o.equilibriumCutoff, sampling);
+    const std::vector<double>& front = r.stressFrontLowPass;
     const double peak = *std::max_element(back.begin(), back.end());
     std::size_t w0 = back.size(), w1 = 0;
     for (std::size_t k = 0; k < back.size(); ++k) {

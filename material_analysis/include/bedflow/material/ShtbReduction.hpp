@@ -60,6 +60,7 @@ struct ShtbReductionResult {
     std::vector<double> stressBack;    //- E A eps_T / A0 [MPa]
     std::vector<double> stressFront;   //- E A (eps_I + eps_R) / A0 [MPa]
     std::vector<double> stressMean;    //- their mean [MPa]
+    std::vector<double> stressFrontLowPass; //- stressFront low-passed at equilibriumCutoff [MPa]
     std::vector<double> equilibriumRatio; //- front/back (low-passed); 0 where back < 10 % of peak
 
     double waveSpeed = 0.0;            //- [m/s]
