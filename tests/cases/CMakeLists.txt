@@ -100,3 +100,16 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packedBed.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/packedBed.cmake)
 endif()
+
+# Batch settling of a suspension against Richardson-Zaki (the tutorial's own
+# check, 10 %), and a short run on 2 ranks (collisions make many-particle
+# trajectories rank-dependent at round-off, so only that it runs is checked)
+add_test(NAME case.validation.hinderedSettling.quick
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/hinderedSettling ${CASE_WORK}/hinderedSettling/quick)
+add_test(NAME case.validation.hinderedSettling.smoke.np2
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/hinderedSettling ${CASE_WORK}/hinderedSettling/np2 --smoke -np 2)
+set_tests_properties(case.validation.hinderedSettling.quick PROPERTIES LABELS "case" TIMEOUT 900)
+set_tests_properties(case.validation.hinderedSettling.smoke.np2 PROPERTIES
+    LABELS "case;parallel" TIMEOUT 300)
