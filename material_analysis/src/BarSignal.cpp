@@ -56,29 +56,47 @@ std::vector<double> delayed(const std::vector<double>& x, double d) {
     return y;
 }
 
-std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
-                              const std::function<double(double)>& wavenumber) {
+struct BarPropagator::Plan {
+    std::size_t n;
+    Eigen::FFT<double> fft;
+};
+
+BarPropagator::BarPropagator(std::size_t length, double dt, double distance,
+                             const std::function<double(double)>& wavenumber)
+    : length_(length), plan_(std::make_unique<Plan>()) {
     // Zero padding longer than the travel time (from the long-wave slowness,
     // the largest for these bars) plus a margin, so nothing wraps around.
-    const double w1 = 2 * M_PI / (x.size() * dt);
+    const double w1 = 2 * M_PI / (std::max<std::size_t>(length, 1) * dt);
     const double slowness = std::abs(wavenumber(w1) / w1);
-    const double travel = std::isfinite(slowness) ? std::abs(distance) * slowness / dt : x.size();
+    const double travel = std::isfinite(slowness) ? std::abs(distance) * slowness / dt : length;
     std::size_t n = 1;
-    while (n < x.size() + static_cast<std::size_t>(1.5 * travel) + 256) n *= 2;
-    std::vector<double> padded(n, 0.0);
-    std::copy(x.begin(), x.end(), padded.begin());
-    Eigen::FFT<double> fft;
-    std::vector<std::complex<double>> spectrum;
-    fft.fwd(spectrum, padded);
-    for (std::size_t k = 0; k < n; ++k) {
-        const double f = (k <= n / 2 ? static_cast<double>(k) : static_cast<double>(k) - n) / (n * dt);
-        const double kw = wavenumber(2 * M_PI * f);
-        spectrum[k] = std::isfinite(kw) ? spectrum[k] * std::polar(1.0, -kw * distance) : 0.0;
+    while (n < length + static_cast<std::size_t>(1.5 * travel) + 256) n *= 2;
+    plan_->n = n;
+    plan_->fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+    transfer_.resize(n / 2 + 1);
+    for (std::size_t k = 0; k <= n / 2; ++k) {
+        const double kw = wavenumber(2 * M_PI * static_cast<double>(k) / (n * dt));
+        transfer_[k] = std::isfinite(kw) ? std::polar(1.0, -kw * distance) : 0.0;
     }
+}
+
+BarPropagator::~BarPropagator() = default;
+
+std::vector<double> BarPropagator::operator()(const std::vector<double>& x) const {
+    std::vector<double> padded(plan_->n, 0.0);
+    std::copy(x.begin(), x.begin() + std::min(x.size(), length_), padded.begin());
+    std::vector<std::complex<double>> spectrum;
+    plan_->fft.fwd(spectrum, padded);
+    for (std::size_t k = 0; k < spectrum.size() && k < transfer_.size(); ++k) spectrum[k] *= transfer_[k];
     std::vector<double> out;
-    fft.inv(out, spectrum);
-    out.resize(x.size());
+    plan_->fft.inv(out, spectrum, static_cast<Eigen::Index>(plan_->n));
+    out.resize(length_);
     return out;
+}
+
+std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
+                              const std::function<double(double)>& wavenumber) {
+    return BarPropagator(x.size(), dt, distance, wavenumber)(x);
 }
 
 std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,

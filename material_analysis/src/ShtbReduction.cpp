@@ -94,7 +94,25 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
                          " m apart are less than one sample of travel; allowed: spacing > c dt = " +
                          std::to_string(c * dt) + " m");
     const std::vector<double>& a = sig[st.far->name];
-    const std::vector<double> Ra = reflectedAtFarGauge(a, sig[st.near->name], tau);
+    std::vector<double> Ra;
+    if (o.dispersionCorrection) {
+        // Dispersive two-point separation, D_x = first-mode propagation over x:
+        // R_a = D_D[eps_b] - D_2D[eps_a] + D_2D[R_a]; D_2D delays by at least
+        // 2 tau, so the fixed-point iteration is exact after record/(2 tau) passes.
+        const PochhammerChree mode(c, rig.poissonRatio, 0.5 * rig.diameter);
+        const auto k = [&mode](double omega) { return mode.wavenumber(omega); };
+        const std::vector<double> Db = propagate(sig[st.near->name], dt, spacing, k);
+        const BarPropagator twice(n, dt, 2 * spacing, k);
+        const std::vector<double> Da = twice(a);
+        Ra.assign(n, 0.0);
+        const int passes = static_cast<int>(std::ceil(n / (2 * tau))) + 1;
+        for (int pass = 0; pass < passes; ++pass) {
+            const std::vector<double> DR = twice(Ra);
+            for (std::size_t i = 0; i < n; ++i) Ra[i] = Db[i] - Da[i] + DR[i];
+        }
+    } else {
+        Ra = reflectedAtFarGauge(a, sig[st.near->name], tau);
+    }
     std::vector<double> Ia(n);
     for (std::size_t k = 0; k < n; ++k) Ia[k] = a[k] - Ra[k];
 

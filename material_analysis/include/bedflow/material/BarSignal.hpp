@@ -1,7 +1,9 @@
 // BarSignal: signal operations on uniformly sampled bar-gauge records.
 #pragma once
 
+#include <complex>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace bedflow::material {
@@ -32,6 +34,22 @@ std::vector<double> propagate(const std::vector<double>& x, double dt, double di
 //- omega; a NaN wavenumber means "does not propagate" (set to zero).
 std::vector<double> propagate(const std::vector<double>& x, double dt, double distance,
                               const std::function<double(double)>& wavenumber);
+
+//- A propagation over a fixed distance for records of a fixed length, set up
+//- once (transfer function, FFT plan) and applied to many signals.
+class BarPropagator {
+public:
+    BarPropagator(std::size_t length, double dt, double distance,
+                  const std::function<double(double)>& wavenumber);
+    ~BarPropagator();
+    std::vector<double> operator()(const std::vector<double>& x) const;
+
+private:
+    struct Plan;
+    std::size_t length_;
+    std::vector<std::complex<double>> transfer_; //- half spectrum
+    std::unique_ptr<Plan> plan_;
+};
 
 //- First sample where |x - baseline| exceeds `fraction` of its peak, moved
 //- back to where the rise starts (linear extrapolation of the 10-50 % rise).

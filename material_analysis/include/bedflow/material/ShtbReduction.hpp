@@ -22,7 +22,9 @@
 // Steps: offsets removed (mean before the pulse at the far input gauge),
 // optional zero-phase low-pass, two-point wave separation on the input bar
 // (time domain, exact for a non-dispersive bar: R_a(t) = eps_b(t - tau) -
-// eps_a(t - 2 tau) + R_a(t - 2 tau), tau = gauge spacing / c), shift of each
+// eps_a(t - 2 tau) + R_a(t - 2 tau), tau = gauge spacing / c; with
+// dispersionCorrection the same recursion with first-mode propagation
+// operators, iterated to its fixed point), shift of each
 // wave to its specimen face by distance/c (or, with dispersionCorrection,
 // the phase shift of the Pochhammer-Chree first mode over that distance),
 // then the relations above.
