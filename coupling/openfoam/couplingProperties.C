@@ -45,7 +45,8 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     particles(get<word>("particles")),
     alphaMin(1),
     rhoGas(get<scalar>("rhoGas")),
-    smoothingLength(0)
+    smoothingLength(0),
+    fixedBedDensity(0)
 {
     if (!(rhoGas > 0))
     {
@@ -119,8 +120,16 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     if (particles == "fixedBed" || found("fixedBed"))
     {
         const dictionary& bed = subDict("fixedBed");
-        checkKeys(bed, wordList({"file"}));
+        checkKeys(bed, wordList({"file", "density"}));
         fixedBedFile = bed.get<fileName>("file");
+        fixedBedDensity = bed.getOrDefault<scalar>("density", 0);
+        if (!(fixedBedDensity >= 0))
+        {
+            FatalIOErrorInFunction(bed)
+                << "density " << fixedBedDensity << " in " << bed.name().c_str()
+                << " is not allowed: it must be > 0 [kg/m3] (or left out)"
+                << exit(FatalIOError);
+        }
         fixedBedFile.expand();
         if (!fixedBedFile.isAbsolute())
         {

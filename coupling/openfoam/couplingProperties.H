@@ -20,7 +20,8 @@ Description
     fixedBed                        // a bed that never moves (required
     {                               // for fixedBed, optional for liggghts)
         file        "constant/bed.csv"; // header, then x,y,z,d [m] per line
-    }
+        density     1106;           // optional [kg/m3]: the advisor then
+    }                               // reports gas force / bed weight
     liggghts                        // for particles liggghts
     {
         inputScript "in.liggghts";  // DEM input script, relative to the case
@@ -72,6 +73,9 @@ public:
 
     //- Fixed-bed particle file (empty without a fixed bed)
     fileName fixedBedFile;
+
+    //- Density of the fixed bed's beads [kg/m3]; 0 when not given
+    scalar fixedBedDensity;
 
     //- DEM input script, relative to the case (particles liggghts)
     fileName demInputScript;

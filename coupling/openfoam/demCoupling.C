@@ -46,7 +46,8 @@ Foam::bedflow::demCoupling::demCoupling
     ownsMpi_(false),
     drag_(::bedflow::coupling::DragLawRegistry::builtIn().create(props.dragLaw)),
     subPoints_(modelPoints(props.voidFraction)),
-    nDemSteps_(0)
+    nDemSteps_(0),
+    minResponseTime_(VGREAT)
 {
     // Without -parallel OpenFOAM leaves MPI alone: LIGGGHTS needs it
     int initialised = 0;
@@ -240,6 +241,75 @@ Foam::bedflow::demCoupling::solidFraction() const
 }
 
 
+void Foam::bedflow::demCoupling::advise() const
+{
+    // Coupling interval against the fastest particle response time: the DEM
+    // integrates a drag frozen over the CFD step, which is only stable and
+    // accurate while the step is short against m_p/C_p
+    const scalar tau = returnReduce(minResponseTime_, minOp<scalar>());
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar ratio = tau < VGREAT ? dt/tau : 0;
+
+    // Particle size against cell size where the particles are
+    scalar ratioMax = 0;
+    const scalarField& V = mesh_.V();
+    forAll(received_, k)
+    {
+        const label first = kernelStart_[k];
+        if (first < kernelStart_[k+1])
+        {
+            const scalar dx = Foam::cbrt(V[kernelCell_[first]]);
+            ratioMax = max(ratioMax, 2*received_[k].radius/dx);
+        }
+    }
+    reduce(ratioMax, maxOp<scalar>());
+    const scalar kernelOverCell =
+        props_.smoothingLength > 0 && ratioMax > 0 ? 0 : ratioMax;
+
+    Info<< "demCoupling advisor:" << nl
+        << "    coupling interval / fastest particle response time m_p/C_p: "
+        << ratio << " (refused above 1, accurate below 0.1)" << nl
+        << "    largest particle diameter / cell size: " << ratioMax
+        << " (void fraction " << props_.voidFraction
+        << ", smoothingLength " << props_.smoothingLength << " m)" << endl;
+
+    if (ratio > 1)
+    {
+        FatalErrorInFunction
+            << "The CFD step " << dt << " s is " << ratio << " times the"
+            << " fastest particle response time " << tau << " s: the DEM"
+            << " would integrate a drag frozen over more than one response"
+            << " time (unstable). Use deltaT <= " << 0.1*tau
+            << " s for accuracy, or a shorter coupling interval"
+            << exit(FatalError);
+    }
+    if (ratio > 0.1)
+    {
+        Warning
+            << "demCoupling: the CFD step is " << ratio << " of the fastest"
+            << " particle response time; below 0.1 keeps the lag error small"
+            << endl;
+    }
+    if (props_.voidFraction == "centre" && kernelOverCell > 0.3)
+    {
+        Warning
+            << "demCoupling: particles up to " << kernelOverCell
+            << " cell sizes across with the centre void-fraction model: it"
+            << " lumps each particle into one cell (fit below 0.3); use"
+            << " voidFraction divided and a smoothingLength of 1-2 cells"
+            << endl;
+    }
+    else if (kernelOverCell > 1)
+    {
+        Warning
+            << "demCoupling: particles up to " << kernelOverCell
+            << " cell sizes across and no smoothingLength: set a"
+            << " smoothingLength of at least one particle radius plus a cell"
+            << endl;
+    }
+}
+
+
 void Foam::bedflow::demCoupling::updateDrag
 (
     const volScalarField& alphaf,
@@ -288,6 +358,12 @@ void Foam::bedflow::demCoupling::updateDrag
             af, mag(Ubar - Up), d, props_.rhoGas, s[2]/s[0]*props_.rhoGas
         };
         Cp[i] = af*drag_->beta(in)*constant::mathematical::pi/6*d*d*d;
+        // response time of the particle to the gas: m_p / C_p
+        const scalar mp = local[i].density*constant::mathematical::pi/6*d*d*d;
+        if (Cp[i] > 0)
+        {
+            minResponseTime_ = min(minResponseTime_, mp/Cp[i]);
+        }
     }
     const std::vector<double> CpReceived = exchange_->scatter(Cp, 1);
 

@@ -77,6 +77,9 @@ class demCoupling
     //- Drag coefficient C_p [kg/s] per received particle
     scalarField Cp_;
 
+    //- Smallest m_p/C_p seen on this rank [s]
+    scalar minResponseTime_;
+
     //- Last cell of each particle by tag, for tracking
     Map<label> lastCell_;
 
@@ -95,6 +98,11 @@ public:
 
     //- Receive the DEM's current particles (no DEM steps)
     void receive();
+
+    //- Checks of the coupling settings against the particles, after the
+    //  first updateDrag: coupling interval vs particle response time
+    //  (refused above 1), particle vs cell size for the void-fraction model
+    void advise() const;
 
     //- Solid volume fraction of the moving particles per local cell
     tmp<volScalarField::Internal> solidFraction() const;

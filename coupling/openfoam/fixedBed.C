@@ -178,7 +178,8 @@ void Foam::bedflow::fixedBed::reportForces
     const volVectorField& U,
     const volScalarField& alphaf,
     const volScalarField& Kd,
-    const volScalarField& p
+    const volScalarField& p,
+    const vector& g
 ) const
 {
     const scalarField& V = mesh_.V();
@@ -194,4 +195,16 @@ void Foam::bedflow::fixedBed::reportForces
     Info<< "fixedBed: force of the gas on the bed [N]: drag " << drag
         << " pressure-gradient " << gradpForce
         << " total " << drag + gradpForce << endl;
+    if (props_.fixedBedDensity > 0 && mag(g) > 0)
+    {
+        // the beads' volume inside the mesh, as the void fraction counts it
+        const scalar volume = gSum(solidFraction()().field()*V);
+        // the gas force includes buoyancy (through grad p), so it is
+        // compared with the beads' full weight
+        const scalar weight = props_.fixedBedDensity*volume*mag(g);
+        const scalar lift = ((drag + gradpForce) & (-g/mag(g)))/weight;
+        Info<< "fixedBed: gas force (buoyancy included) / weight of the bed = " << lift
+            << (lift > 1 ? " (> 1: an unrestrained bed would lift; it is"
+                           " held as restrained)" : "") << endl;
+    }
 }

@@ -63,12 +63,16 @@ public:
 
     //- Force of the gas on the bed [N]: drag rho_f sum Kd U V plus the
     //  pressure-gradient force -rho_f sum alpha_p grad(p) V (p kinematic)
+    //  With the bed's density given, also the ratio of that force (which
+    //  includes buoyancy) to the bed's weight: above 1 an unrestrained bed would lift (the
+    //  bed is held as restrained; the ratio says how far from that it is)
     void reportForces
     (
         const volVectorField& U,
         const volScalarField& alphaf,
         const volScalarField& Kd,
-        const volScalarField& p
+        const volScalarField& p,
+        const vector& g
     ) const;
 
     //- Update Kd [1/s] from the gas velocity, void fraction and kinematic

@@ -87,6 +87,7 @@ alphaf.oldTime();   // keep the old time level: alpha_f changes with the DEM
 if (dem)
 {
     dem->updateDrag(alphaf, U, laminarTransport.nu()(), KdDem, KdUp);
+    dem->advise();
     dem->sendForces(U, p, KdDem, KdUp);
 }
 

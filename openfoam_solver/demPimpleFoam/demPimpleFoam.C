@@ -88,7 +88,7 @@ int main(int argc, char *argv[])
 
         if (bed)
         {
-            bed->reportForces(U, alphaf, KdBed, p);
+            bed->reportForces(U, alphaf, KdBed, p, g.value());
         }
         if (dem)
         {

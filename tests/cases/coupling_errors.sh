@@ -23,13 +23,14 @@ check() {   # check <name> <sed expression on couplingProperties> <expected text
     else echo "FAIL $1: no '$3' in the output:"; tail -n 15 "$c/log"; fails=$((fails+1)); fi
 }
 check unknownKey      's/^alphaMin .*/&\nalphaMax 0.9;/' "Unknown key 'alphaMax' in .*couplingProperties. Allowed keys are: particles, rhoGas, dragLaw, voidFraction, alphaMin, fixedBed"
-check typoDragLaw     's/^dragLaw .*/dragLaw Gidaspov;/' "Unknown drag law type Gidaspov. Valid types are: Ergun, Gidaspow, SchillerNaumann, WenYu"
+check typoDragLaw     's/^dragLaw .*/dragLaw Gidaspov;/' "Unknown drag law type Gidaspov. Valid types are: Beetstra, DiFelice, Ergun, Gidaspow, GidaspowBlended, KochHill, SchillerNaumann, WenYu"
 check badVoidFraction 's/^voidFraction .*/voidFraction center;/' "Unknown voidFraction type center. Valid types are: centre, divided"
-check badParticles    's/^particles .*/particles moving;/' "Unknown particles type moving"
+check badParticles    's/^particles .*/particles moving;/' "Unknown particles type moving .*Valid types are: none, fixedBed, liggghts"
 check alphaMinRange   's/^alphaMin .*/alphaMin 1.5;/' "alphaMin 1.5 .* must lie in (0, 1)"
 check negativeRho     's/^rhoGas .*/rhoGas -1;/' "rhoGas -1 .* must be > 0"
 check missingBedFile  's|constant/bed.csv|constant/nobed.csv|' "Cannot open the fixed-bed file .*nobed.csv"
 check belowFloor      's/^alphaMin .*/alphaMin 0.5;/' "alpha_f = 0.4764.* below alphaMin 0.5 .* in cell"
+check badBedDensity   's|file .*|&\n        density -5;|' "density -5 .* must be > 0"
 check unknownBedKey   's|file .*|&\n        scale 2;|' "Unknown key 'scale' in .*fixedBed"
 check missingKey      '/^dragLaw/d' "Entry 'dragLaw' not found in dictionary .*couplingProperties"
 # Coupled (LIGGGHTS) settings, on a short settling run
@@ -50,6 +51,7 @@ checkC() {   # like check, but edits system/controlDict
     else echo "FAIL $1: no '$3' in the output:"; tail -n 15 "$c/log"; fails=$((fails+1)); fi
 }
 checkC dtNotMultiple  's/^deltaT .*/deltaT 2.5e-5;/' "The CFD time step 2.5e-05 s .* is not a multiple of the DEM time step 1e-05 s"
+checkC responseTime   's/^deltaT .*/deltaT 0.3;/' "The CFD step 0.3 s is .* times the fastest particle response time"
 checkC adjustTimeStep 's/^adjustTimeStep .*/adjustTimeStep yes;/' "adjustTimeStep yes cannot be used with particles liggghts"
 check missingScript   's/in.liggghts/in.missing/' "cannot read the DEM input script .*in.missing"
 check negativeSmoothing 's/^smoothingLength .*/smoothingLength -1;/' "smoothingLength -1 .* must be >= 0"
