@@ -28,20 +28,12 @@ std::vector<double> strikerPulse(const ShtbRig& rig, double v0, double dt, std::
         for (std::size_t j = cells; j >= 1; --j) Wp[j] = Wp[j - 1];
         for (std::size_t j = 0; j < cells; ++j) Wm[j] = Wm[j + 1];
         Wm[cells] = -Wp[cells]; // free striker end: N = 0
-        double barForce = 0.0;
-        if (contact) {
-            const double v = Wm[0] / (Zb + Zs);
-            barForce = -Zb * v;
-            if (barForce <= 0) contact = false;
-        }
-        if (contact) {
-            const double v = Wm[0] / (Zb + Zs);
-            Wp[0] = -barForce - Zs * v; // striker N = -bar N
-        } else {
-            barForce = 0.0;
-            Wp[0] = -Wm[0];
-        }
-        force[k] = barForce;
+        // Flange: common velocity v, bar force N_b = -Z_b v = -(striker force);
+        // nothing arrives from the (long) bar. Contact opens when N_b <= 0.
+        const double v = Wm[0] / (Zb + Zs);
+        contact = contact && -Zb * v > 0;
+        force[k] = contact ? -Zb * v : 0.0;
+        Wp[0] = contact ? Zb * v - Zs * v : -Wm[0]; // striker end: N_s = Z_b v, or free (N_s = 0)
     }
     return force;
 }
