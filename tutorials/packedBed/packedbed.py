@@ -1,0 +1,518 @@
+#!/usr/bin/python3
+"""Geometry, bed and results of the packed-bed tutorials (spec section 2).
+
+  packedbed.py setup CASE MODE [ogrid] writes system/blockMeshDict, cone.stl (the
+                                     diffuser wall for LIGGGHTS), geometry.in
+                                     (LIGGGHTS variables), system/runParameters
+                                     (times and taps for controlDict) and
+                                     setup.env; prints what differs from the study
+  packedbed.py bed                   constant/bed.csv and bed.data (LIGGGHTS
+                                     read_data) from bed.dump; porosity
+                                     report constant/porosity.csv
+  packedbed.py results               postProcessing/holdUp.csv, fines.csv,
+                                     pressureDrop.csv from the raw outputs
+  packedbed.py check                 mass balance and CSV headers (exit 1 if wrong)
+
+Geometry (z up, origin at the bottom of the diffuser): conical diffuser
+0.040 -> 0.100 over 0.05196 filled with 12 mm beads, column of 0.100.
+Model B: an extra bed of 8 mm beads from 0.052 to 0.172, alumina above.
+Python 3 standard library only.
+"""
+import csv
+import math
+import os
+import pathlib
+import random
+import sys
+
+here = pathlib.Path.cwd()
+
+# ---- the study (spec section 2) ---------------------------------------------
+R_IN, R_COL = 0.020, 0.050          # inlet and column radius [m]
+Z_CONE = 0.05196                    # top of the diffuser [m]
+Z_COL_TOP = 0.58196                 # top of the column (study) [m]
+Z_EXTRA_TOP = 0.172                 # top of model B's extra bed [m]
+AREAS = [0.0, 0.052, 0.197, 0.317, 0.437, 0.582]   # hold-up area edges [m]
+TAPS = [0.077, 0.197, 0.317, 0.437]                 # pressure taps [m]
+RHO_GAS, MU_GAS = 1.2, 1.8e-5
+D_DIFFUSER, D_EXTRA, RHO_STEEL = 0.012, 0.008, 7850.0
+
+CASES = {
+    # case: model, alumina D and density, fines d and density, u_f [m/s],
+    #       fines after 30 s (text), K_n (deck) [N/m]
+    "case2": dict(model="B", D=0.00448, rhoD=1106.0, d=0.000596, rhod=1369.0,
+                  uf=0.88, count30=14430, Kdeck=4000.0),
+}
+
+# ---- what the quick and smoke modes change ----------------------------------
+# Heights up to z = 0.197 (diffuser, extra bed, transition area, area 2 and
+# the taps of P1) are the study's. Above 0.197 the column is shortened and
+# the areas 3-5 and the taps above 0.197 are scaled into what is left.
+MODES = {
+    # bed top, freeboard above it, fines count-rate factor, injection time,
+    # end time, CFD deltaT, DEM dt, fines K, cells across the O-grid's
+    # inner square / radial / per 0.1 m of height
+    "quick": dict(bedTop=0.247, free=0.02, nBox=12, rateFactor=10.0, inject=0.25, end=0.4,
+                  cfdDt=2e-4, demDt=1e-6, Kf=1600.0, nIn=6, nR=3, nPer=12,
+                  write=0.1),
+    "smoke": dict(bedTop=0.090, free=0.01, nBox=8, rateFactor=10.0, inject=0.003, end=0.003,
+                  cfdDt=2e-4, demDt=1e-6, Kf=1600.0, nIn=4, nR=2, nPer=10,
+                  write=0.003),
+}
+
+
+def mode_geometry(mode):
+    m = MODES[mode]
+    top = m["bedTop"]
+    if top >= Z_COL_TOP - 1e-9:
+        areas, taps = AREAS[:], TAPS[:]
+    else:
+        s = (top - 0.197) / (AREAS[-1] - 0.197)
+        sc = lambda z: z if z <= 0.197 else 0.197 + s * (z - 0.197)
+        areas, taps = [sc(z) for z in AREAS], [sc(z) for z in TAPS]
+        if top <= 0.197:       # smoke: the bed ends below area 2's top
+            areas = [0.0, 0.052] + [0.052 + (top - 0.052) * k / 4 for k in (1, 2, 3, 4)]
+            taps = [0.052 + (top - 0.052) * k / 5 for k in (1, 2, 3, 4)]
+    return top, areas, taps
+
+
+def radius_at(z):
+    return R_IN + (R_COL - R_IN) * min(max(z, 0.0), Z_CONE) / Z_CONE
+
+
+def area_volume(z0, z1):
+    """Volume of the column between z0 and z1 (cone below Z_CONE)."""
+    def cone(a, b):
+        ra, rb = radius_at(a), radius_at(b)
+        return math.pi * (b - a) / 3.0 * (ra * ra + ra * rb + rb * rb)
+    v = 0.0
+    if z0 < Z_CONE:
+        v += cone(z0, min(z1, Z_CONE))
+    if z1 > Z_CONE:
+        v += math.pi * R_COL ** 2 * (z1 - max(z0, Z_CONE))
+    return v
+
+
+def fine_mass(c):
+    return c["rhod"] * math.pi / 6.0 * c["d"] ** 3
+
+
+def sphere_mass(d, rho):
+    return rho * math.pi / 6.0 * d ** 3
+
+
+# ---- setup ---------------------------------------------------------------------
+def block_mesh(zs, nz, m):
+    """O-grid: a square core and four outer blocks per height segment."""
+    verts, blocks, edges = [], [], []
+    for z in zs:
+        r = radius_at(z)
+        a = 0.45 * r                      # half side of the core square
+        c = r / math.sqrt(2.0)
+        for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
+            verts.append((sx * a, sy * a, z))
+        for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
+            verts.append((sx * c, sy * c, z))
+    inlet, outlet, wall = [], [], []
+    for L in range(len(zs) - 1):
+        i = lambda k, l=L: 8 * l + k % 4
+        o = lambda k, l=L: 8 * l + 4 + k % 4
+        up = 8
+        blocks.append(f"hex ({i(2)} {i(3)} {i(0)} {i(1)} {i(2)+up} {i(3)+up} {i(0)+up} {i(1)+up}) "
+                      f"({m['nIn']} {m['nIn']} {nz[L]}) simpleGrading (1 1 1)")
+        for k in range(4):
+            blocks.append(f"hex ({i(k)} {o(k)} {o(k+1)} {i(k+1)} {i(k)+up} {o(k)+up} {o(k+1)+up} {i(k+1)+up}) "
+                          f"({m['nR']} {m['nIn']} {nz[L]}) simpleGrading (1 1 1)")
+            wall.append(f"({o(k)} {o(k+1)} {o(k+1)+up} {o(k)+up})")
+        if L == 0:
+            inlet.append(f"({i(2)} {i(1)} {i(0)} {i(3)})")
+            inlet += [f"({i(k)} {i(k+1)} {o(k+1)} {o(k)})" for k in range(4)]
+        if L == len(zs) - 2:
+            outlet.append(f"({i(2)+up} {i(3)+up} {i(0)+up} {i(1)+up})")
+            outlet += [f"({i(k)+up} {o(k)+up} {o(k+1)+up} {i(k+1)+up})" for k in range(4)]
+    for L, z in enumerate(zs):
+        r = radius_at(z)
+        for k in range(4):
+            ang = math.pi / 2 * (k + 1)
+            edges.append(f"arc {8*L+4+k} {8*L+4+(k+1)%4} ({r*math.cos(ang):.9g} {r*math.sin(ang):.9g} {z:.9g})")
+    vtxt = "\n".join(f"    ({x:.9g} {y:.9g} {z:.9g})" for x, y, z in verts)
+    return f"""/*--------------------------------*- C++ -*----------------------------------*\\
+  bedflow tutorial: packedBed (written by ../packedbed.py setup; do not edit)
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      blockMeshDict;
+}}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+// O-grid of the diffuser cone (r 0.020 -> 0.050 over z 0 -> {Z_CONE}) and
+// the column (r 0.050) up to z = {zs[-1]:.5g}: a square core (half side 0.45 r)
+// and four outer blocks whose outer edges are circular arcs. A polar grid
+// would be singular on the axis; this one is not.
+vertices
+(
+{vtxt}
+);
+
+blocks
+(
+{chr(10).join('    ' + b for b in blocks)}
+);
+
+edges
+(
+{chr(10).join('    ' + e for e in edges)}
+);
+
+boundary
+(
+    inlet  {{ type patch; faces ({' '.join(inlet)}); }}
+    outlet {{ type patch; faces ({' '.join(outlet)}); }}
+    walls  {{ type wall;  faces ({' '.join(wall)}); }}
+);
+"""
+
+
+HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
+  bedflow tutorial: packedBed (written by ../packedbed.py setup; do not edit)
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      {obj};
+}}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+"""
+
+
+def box_mesh(zTop, n):
+    """Cartesian box around the column, n cells across its 0.100 width."""
+    dx = 2 * R_COL / n
+    nz = max(1, round(zTop / dx))
+    v = [(-R_COL, -R_COL, 0), (R_COL, -R_COL, 0), (R_COL, R_COL, 0), (-R_COL, R_COL, 0)]
+    v += [(x, y, zTop) for x, y, _ in v]
+    return HEADER.format(obj="blockMeshDict") + f"""
+// A box of {n} x {n} x {nz} cubic cells around the column; topoSet and
+// subsetMesh then keep the cells whose centre lies inside the diffuser cone
+// or the column (topoSetDict): a stair-stepped, orthogonal mesh. (An O-grid,
+// ../packedbed.py block_mesh, is what this case should use; demPimpleFoam
+// diverges on non-orthogonal cells, see docs/packed-bed.md.)
+vertices
+(
+{chr(10).join(f"    ({x:.9g} {y:.9g} {z:.9g})" for x, y, z in v)}
+);
+
+blocks
+(
+    hex (0 1 2 3 4 5 6 7) ({n} {n} {nz}) simpleGrading (1 1 1)
+);
+
+boundary
+(
+    inlet  {{ type patch; faces ((0 3 2 1)); }}      // kept only inside the 0.040 inlet
+    outlet {{ type patch; faces ((4 5 6 7)); }}
+    walls  {{ type wall;  faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }}
+);
+""", dx, nz
+
+
+def topo_set(zTop, dx):
+    """The cells inside the geometry: the cone as one cylinder per cell layer."""
+    acts = []
+    nCone = math.ceil(Z_CONE / dx)
+    for k in range(nCone):
+        z0, z1 = k * dx, min((k + 1) * dx, Z_CONE)
+        r = radius_at(0.5 * (z0 + z1))
+        acts.append(f"""    {{ name inside; type cellSet; action {'new' if k == 0 else 'add'}; source cylinderToCell;
+      p1 (0 0 {z0:.9g}); p2 (0 0 {z1 + 1e-9:.9g}); radius {r:.9g}; }}""")
+    acts.append(f"""    {{ name inside; type cellSet; action add; source cylinderToCell;
+      p1 (0 0 {Z_CONE:.9g}); p2 (0 0 {zTop + 1e-9:.9g}); radius {R_COL:.9g}; }}""")
+    return HEADER.format(obj="topoSetDict") + f"""
+// Cells whose centre lies in the diffuser (one cylinder of the cone's mean
+// radius per cell layer) or in the column; subsetMesh keeps them and puts
+// the faces it exposes into the walls patch
+actions
+(
+{chr(10).join(acts)}
+);
+"""
+
+
+def cone_stl(n=96):
+    """The diffuser's side as triangles (inscribed polygon of n sides)."""
+    lines = ["solid diffuser"]
+    for k in range(n):
+        a0, a1 = 2 * math.pi * k / n, 2 * math.pi * (k + 1) / n
+        p = [(R_IN * math.cos(a0), R_IN * math.sin(a0), 0.0), (R_IN * math.cos(a1), R_IN * math.sin(a1), 0.0),
+             (R_COL * math.cos(a1), R_COL * math.sin(a1), Z_CONE), (R_COL * math.cos(a0), R_COL * math.sin(a0), Z_CONE)]
+        for tri in ((p[0], p[1], p[2]), (p[0], p[2], p[3])):
+            lines.append("  facet normal 0 0 0\n    outer loop")
+            lines += [f"      vertex {x:.9g} {y:.9g} {z:.9g}" for x, y, z in tri]
+            lines.append("    endloop\n  endfacet")
+    lines.append("endsolid diffuser")
+    return "\n".join(lines) + "\n"
+
+
+def setup(case, mode, mesh="box"):
+    c, m = CASES[case], MODES[mode]
+    top, areas, taps = mode_geometry(mode)
+    zTop = top + m["free"]
+    bm, dxMesh, nzMesh = box_mesh(zTop, m["nBox"])
+    if mesh == "ogrid":
+        # the O-grid (BEDFLOW_MESH=ogrid ./Allrun): reproduces the divergence
+        # of demPimpleFoam on non-orthogonal cells. The diffuser gets 3 tall
+        # layers: its 12 mm beads are wider than the cells near the inlet.
+        nz = [3, max(4, round((zTop - Z_CONE) * m["nPer"] / 0.1 * 1.2))]
+        bm = block_mesh([0.0, Z_CONE, zTop], nz, m)
+    (here / "system" / "blockMeshDict").write_text(bm)
+    (here / "system" / "topoSetDict").write_text(topo_set(zTop, dxMesh))
+    (here / "cone.stl").write_text(cone_stl())
+    extraTop = min(Z_EXTRA_TOP, top) if c["model"] == "B" else Z_CONE
+    if mode == "smoke":
+        extraTop = 0.080
+    flow = c["uf"] * math.pi * R_COL ** 2               # volumetric flow [m3/s]
+    rate = c["count30"] / 30.0 * m["rateFactor"]        # fines per second
+    mf = fine_mass(c)
+    dx = 2 * R_COL / m["nBox"]
+    v = {
+        "zCone": Z_CONE, "zExtra": extraTop, "zBed": top, "zTop": zTop, "rIn": R_IN, "rCol": R_COL,
+        "dDiff": D_DIFFUSER, "dExtra": D_EXTRA, "rhoSteel": RHO_STEEL, "dAlu": c["D"], "rhoAlu": c["rhoD"],
+        "dFine": c["d"], "rhoFine": c["rhod"], "Kf": m["Kf"], "demDt": m["demDt"],
+        "fineRate": rate, "injectStop": m["inject"],
+        "nDiff": math.ceil(1.3 * 0.55 * area_volume(0, Z_CONE) / (math.pi / 6 * D_DIFFUSER ** 3)),
+        "nExtra": math.ceil(1.15 * 0.6 * area_volume(Z_CONE, extraTop) / (math.pi / 6 * D_EXTRA ** 3)),
+        "nAlu": math.ceil(1.15 * 0.6 * area_volume(extraTop, top) / (math.pi / 6 * c["D"] ** 3)),
+        "every": max(1, round(m["write"] / m["demDt"] / 50)),
+        "impact": 3.0,
+        "gasRho": RHO_GAS, "gasMu": MU_GAS,
+    }
+    v["areas"] = " ".join(f"{z:.6g}" for z in areas)
+    dem = ["# LIGGGHTS variables of this case and mode (written by ../packedbed.py setup)"]
+    dem += [f"variable        {k} equal {v[k]}" for k in v if k != "areas"]
+    dem.append(f'variable        areas string "{v["areas"]}"')
+    (here / "geometry.in").write_text("\n".join(dem) + "\n")
+    sample = max(1, round(0.002 / m["cfdDt"])) if mode != "smoke" else 1
+    of = ["// Numbers of this case and mode (written by ../packedbed.py setup), read by controlDict",
+          f"endTime         {m['end']};", f"deltaT          {m['cfdDt']};   // {round(m['cfdDt'] / m['demDt'])} DEM steps",
+          f"writeInterval   {m['write']};", f"sampleEvery     {sample};   // CFD steps between pressure samples",
+          f"rWallProbe      {R_COL - 0.75 * dx:.6g};   // in the wall's cell layer [m]"]
+    of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
+    (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
+    (here / "constant" / "smoothing").write_text(
+        "// one core cell of the O-grid [m] (written by ../packedbed.py setup)\n"
+        f"smoothingLength {dx:.4g};\n")
+    env = {"AREAS": v["areas"], "TAPS": " ".join(f"{z:.6g}" for z in taps)}
+    (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
+    print(f"=== {case} ({mode} mode): what differs from the study (spec section 2) ===")
+    if mode != "full":
+        print(f"- column shortened: alumina bed top at z = {top:.4g} m (study: {Z_COL_TOP}), "
+              f"{m['free']} m of empty freeboard above it; heights up to z = 0.197 are the study's,")
+        print(f"  areas 3-5 and the taps above 0.197 are scaled into the rest: areas {v['areas']}, "
+              f"taps {' '.join(f'{z:.4g}' for z in taps)}")
+        if mode == "smoke":
+            print(f"  smoke: extra bed only up to z = {extraTop} and a thin alumina layer; a few CFD steps")
+    print(f"- fines: {c['count30'] / 30:.1f} /s in the study, here x{m['rateFactor']:g} = {rate:.1f} /s "
+          f"for {m['inject']} s ({rate * m['inject']:.0f} fines, i.e. the study's first "
+          f"{rate * m['inject'] / (c['count30'] / 30):.2f} s of injection delivered faster);")
+    print(f"  mass flux at the study's count rate with density {c['rhod']:g}: "
+          f"{c['count30'] / 30 * mf / (math.pi * R_IN ** 2):.4f} kg/(m2 s) over the 0.040 inlet (text: 0.064)")
+    print(f"- DEM: fines spring K = {m['Kf']:g} N/m (deck: {c['Kdeck']:g}) with dt = {m['demDt']:g} s (deck: 1e-5, "
+          f"1-2 steps per contact, refused by the advisor); 20 steps per fine-fine contact and <= 5 % overlap")
+    print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
+    print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
+          f"{nzMesh} layers; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4).")
+    print("  Not the O-grid this case should have: demPimpleFoam diverges on non-orthogonal meshes (docs/packed-bed.md)")
+    print(f"- bed beads poured with stiffer springs (12 mm: 8e4, 8 mm: 5e4, alumina 4000 N/m) so the heavy steel")
+    print(f"  beads overlap < 5 %; the bed is then frozen. Gas: {flow:.4g} m3/s (u_f {c['uf']} m/s)")
+
+
+# ---- bed -------------------------------------------------------------------------
+def read_dump(path):
+    rows = [l.split() for l in path.read_text().splitlines()]
+    start = next(i for i, r in enumerate(rows) if r[:2] == ["ITEM:", "ATOMS"]) + 1
+    # id type x y z radius
+    return [(int(r[1]), float(r[2]), float(r[3]), float(r[4]), float(r[5])) for r in rows[start:]]
+
+
+def porosity(beads, z0, z1, rmax, nr_bins, samples, seed=7):
+    """Void fraction by point sampling: global and per radial shell."""
+    rng = random.Random(seed)
+    cell = 0.006
+    grid = {}
+    for (_, x, y, z, r) in beads:
+        if z + r < z0 or z - r > z1:
+            continue
+        key = (int(math.floor(x / cell)), int(math.floor(y / cell)), int(math.floor(z / cell)))
+        grid.setdefault(key, []).append((x, y, z, r))
+    reach = 2   # beads up to 12 mm diameter: a centre at most 6 mm = 1 cell away, 2 to be safe
+
+    def solid(px, py, pz):
+        kx, ky, kz = int(math.floor(px / cell)), int(math.floor(py / cell)), int(math.floor(pz / cell))
+        for ix in range(kx - reach, kx + reach + 1):
+            for iy in range(ky - reach, ky + reach + 1):
+                for iz in range(kz - reach, kz + reach + 1):
+                    for (x, y, z, r) in grid.get((ix, iy, iz), ()):
+                        if (px - x) ** 2 + (py - y) ** 2 + (pz - z) ** 2 < r * r:
+                            return True
+        return False
+    inside = [0] * nr_bins
+    total = [0] * nr_bins
+    for _ in range(samples):
+        # uniform in the cylinder of radius rmax(z) (column only: constant)
+        rr = rmax * math.sqrt(rng.random())
+        a = 2 * math.pi * rng.random()
+        pz = z0 + (z1 - z0) * rng.random()
+        b = min(nr_bins - 1, int((rmax - rr) / (rmax / nr_bins)))   # shell 0 at the wall
+        total[b] += 1
+        if solid(rr * math.cos(a), rr * math.sin(a), pz):
+            inside[b] += 1
+    glob = 1 - sum(inside) / max(1, sum(total))
+    radial = [(1 - i / t) if t else float("nan") for i, t in zip(inside, total)]
+    return glob, radial
+
+
+def bed():
+    beads = read_dump(here / "bed.dump")
+    out = ["x,y,z,d"] + [f"{x:.10g},{y:.10g},{z:.10g},{2 * r:.10g}" for (_, x, y, z, r) in beads]
+    (here / "constant").mkdir(exist_ok=True)
+    (here / "constant" / "bed.csv").write_text("\n".join(out) + "\n")
+    # LIGGGHTS data file of the frozen bed: id type diameter density x y z
+    g = {w[1]: float(w[3]) for w in (l.split() for l in (here / "geometry.in").read_text().splitlines())
+         if len(w) == 4 and w[2] == "equal"}
+    rho = {1: g["rhoSteel"], 2: g["rhoSteel"], 3: g["rhoAlu"]}
+    lines = ["LIGGGHTS data file: the frozen packed bed (packedbed.py bed)", "",
+             f"{len(beads)} atoms", "4 atom types", "",
+             f"{-R_COL - 0.001} {R_COL + 0.001} xlo xhi", f"{-R_COL - 0.001} {R_COL + 0.001} ylo yhi",
+             f"-0.001 {g['zTop'] + 0.002} zlo zhi", "", "Atoms", ""]
+    lines += [f"{k + 1} {t} {2 * r:.10g} {rho[t]} {x:.10g} {y:.10g} {z:.10g}"
+              for k, (t, x, y, z, r) in enumerate(beads)]
+    (here / "bed.data").write_text("\n".join(lines) + "\n")
+    # porosity: global per layer, radial in the column's layers
+    counts = {t: sum(1 for b in beads if b[0] == t) for t in (1, 2, 3)}
+    print(f"bed: {len(beads)} beads: {counts[1]} of 12 mm, {counts[2]} of 8 mm, {counts[3]} alumina")
+    (here / "postProcessing").mkdir(exist_ok=True)
+    rep = ["layer,z0,z1,porosity," + ",".join(f"shell{k}" for k in range(1, 11))]
+    layers = [("extraBed", Z_CONE + D_EXTRA, g["zExtra"] - D_EXTRA, D_EXTRA),
+              ("alumina", g["zExtra"] + 2 * g["dAlu"], g["zBed"] - 2 * g["dAlu"], g["dAlu"])]
+    for name, z0, z1, d in layers:
+        if z1 - z0 < 2 * d:
+            continue
+        glob, radial = porosity(beads, z0, z1, R_COL, 10, 60000)
+        rep.append(f"{name},{z0:.4g},{z1:.4g},{glob:.4f}," + ",".join(f"{p:.4f}" for p in radial))
+        print(f"porosity {name} (z {z0:.3f}-{z1:.3f}): global {glob:.4f}; radial, 10 shells of "
+              f"{R_COL / 10 * 1000:.1f} mm from the wall inwards: " + " ".join(f"{p:.3f}" for p in radial))
+    (here / "constant" / "porosity.csv").write_text("\n".join(rep) + "\n")
+
+
+# ---- results ---------------------------------------------------------------------
+def read_of_table(path):
+    rows = []
+    for l in path.read_text().splitlines():
+        if not l.strip() or l.startswith("#"):
+            continue
+        rows.append([float(w) for w in l.replace("(", " ").replace(")", " ").split()])
+    return rows
+
+
+def results():
+    env = dict(l.split("=", 1) for l in (here / "setup.env").read_text().split("\n") if l)
+    env = {k: v.strip('"') for k, v in env.items()}
+    areas = [float(z) for z in env["AREAS"].split()]
+    taps = [float(z) for z in env["TAPS"].split()]
+    pp = here / "postProcessing"
+    # hold-up: LIGGGHTS bands over a 0.100 cylinder -> vol % of each area's true volume
+    band = list(csv.reader((pp / "holdup.raw.csv").open()))
+    out = ["time,area1,area2,area3,area4,area5"]
+    for r in band[1:]:
+        t = float(r[0])
+        vals = []
+        for k in range(5):
+            cyl = math.pi * R_COL ** 2 * (areas[k + 1] - areas[k])
+            vals.append(float(r[k + 1]) * cyl / area_volume(areas[k], areas[k + 1]))
+        out.append(f"{t:.6g}," + ",".join(f"{v:.6g}" for v in vals))
+    (pp / "holdUp.csv").write_text("\n".join(out) + "\n")
+    # fines: counts
+    mb = list(csv.reader((pp / "massbalance.raw.csv").open()))
+    h = mb[0]
+    ci, cb, ce, cp = (h.index(n) for n in ("injectedCount", "inBedCount", "escapedCount", "presentCount"))
+    out = ["time,injected,inBed,escaped,present"]
+    for r in mb[1:]:
+        out.append(f"{float(r[0]):.6g},{r[ci]},{r[cb]},{r[ce]},{int(r[cp]) - int(r[cb])}")
+    (pp / "fines.csv").write_text("\n".join(out) + "\n")
+    # pressure: wall probes and cross-section means at the taps, Pa
+    rho = RHO_GAS
+    probes = read_of_table(latest(pp / "wallTaps") / "p")
+    means = [read_of_table(latest(pp / f"tap{k}") / "surfaceFieldValue.dat") for k in range(4)]
+    n = min(len(probes), *(len(m) for m in means))
+    out = ["time,P1_wall,P2_wall,P3_wall,P1_mean,P2_mean,P3_mean"]
+    for i in range(n):
+        t = probes[i][0]
+        pw = probes[i][1:5]
+        pm = [means[k][i][1] for k in range(4)]
+        out.append(f"{t:.6g}," + ",".join(f"{rho * (pw[k] - pw[k + 1]):.6g}" for k in range(3)) + "," +
+                   ",".join(f"{rho * (pm[k] - pm[k + 1]):.6g}" for k in range(3)))
+    (pp / "pressureDrop.csv").write_text("\n".join(out) + "\n")
+    last = lambda f: (pp / f).read_text().splitlines()[-1]
+    print(f"taps at z = {' '.join(f'{z:.4g}' for z in taps)}; areas {' '.join(f'{z:.4g}' for z in areas)}")
+    print("end of run:")
+    for f in ("holdUp.csv", "fines.csv", "pressureDrop.csv"):
+        print(f"  {f}: {(pp / f).read_text().splitlines()[0]}\n  {' ' * len(f)}  {last(f)}")
+
+
+def latest(folder):
+    times = sorted(folder.iterdir(), key=lambda p: float(p.name))
+    return times[0] if len(times) == 1 else times[-1]
+
+
+def check():
+    pp = here / "postProcessing"
+    ok = True
+    headers = {"holdUp.csv": "time,area1,area2,area3,area4,area5",
+               "fines.csv": "time,injected,inBed,escaped,present",
+               "pressureDrop.csv": "time,P1_wall,P2_wall,P3_wall,P1_mean,P2_mean,P3_mean"}
+    for f, hdr in headers.items():
+        p = pp / f
+        if not p.is_file():
+            print(f"FAIL {f}: missing"); ok = False; continue
+        lines = p.read_text().splitlines()
+        if lines[0] != hdr:
+            print(f"FAIL {f}: header '{lines[0]}', expected '{hdr}'"); ok = False
+        if len(lines) < 2:
+            print(f"FAIL {f}: no data rows"); ok = False
+        for l in lines[1:]:
+            vals = [float(w) for w in l.split(",")]
+            if len(vals) != len(hdr.split(",")) or any(math.isnan(v) for v in vals):
+                print(f"FAIL {f}: bad row '{l}'"); ok = False; break
+    rows = list(csv.DictReader((pp / "fines.csv").open())) if (pp / "fines.csv").is_file() else []
+    bad = [r for r in rows if int(r["injected"]) != int(r["inBed"]) + int(r["escaped"]) + int(r["present"])]
+    if bad:
+        print(f"FAIL mass balance: injected != inBed + escaped + present at {len(bad)} of {len(rows)} rows, "
+              f"first at t = {bad[0]['time']}: {dict(bad[0])}"); ok = False
+    elif rows:
+        r = rows[-1]
+        if int(r["injected"]) <= 0:
+            print("FAIL mass balance: no fines were injected"); ok = False
+        else:
+            print(f"mass balance exact on {len(rows)} rows; last: injected {r['injected']} = inBed {r['inBed']}"
+                  f" + escaped {r['escaped']} + present {r['present']}")
+    print("check: " + ("PASS" if ok else "FAIL"))
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    cmd = sys.argv[1] if len(sys.argv) > 1 else ""
+    if cmd == "setup":
+        setup(sys.argv[2], sys.argv[3], *sys.argv[4:5])
+    elif cmd == "bed":
+        bed()
+    elif cmd == "results":
+        results()
+    elif cmd == "check":
+        sys.exit(check())
+    else:
+        sys.exit(__doc__)
