@@ -35,7 +35,8 @@ struct DemSession::Impl {
 
 DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
                        const std::string& logFile, const std::string& screenFile,
-                       const std::string& group)
+                       const std::string& group,
+                       const std::vector<std::pair<std::string, std::string>>& variables)
 : impl_(std::make_unique<Impl>())
 {
     if (!std::ifstream(inputScript)) {
@@ -48,6 +49,9 @@ DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
     impl_->lmp = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), impl_->comm);
     bedflow::registerStyles(impl_->lmp);
     bedflow::addFixStyle(*impl_->lmp->modify, "bedflow/couplingForce", &createCouplingForce);
+    for (const auto& [name, value] : variables) {
+        impl_->lmp->input->one(("variable " + name + " string " + value).c_str());
+    }
     impl_->lmp->input->file(inputScript.c_str());
     if (impl_->lmp->group->find(group.c_str()) < 0) {
         throw std::runtime_error("the DEM input script " + inputScript
@@ -108,6 +112,12 @@ void DemSession::setCouplingForces(const std::vector<std::array<double, 3>>& for
     for (std::size_t k = 0; k < forces.size(); ++k) {
         for (int c = 0; c < 3; ++c) fc[impl_->lastOrder[k]][c] = forces[k][c];
     }
+}
+
+void DemSession::setTime(double time)
+{
+    impl_->lmp->update->atime = time;
+    impl_->lmp->update->atimestep = impl_->lmp->update->ntimestep;
 }
 
 void DemSession::command(const std::string& line)

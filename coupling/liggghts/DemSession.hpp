@@ -14,6 +14,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bedflow::coupling {
@@ -28,9 +29,12 @@ public:
     //  Only the particles of `group` (a LIGGGHTS group defined by the
     //  script, "all" by default) are coupled: a frozen bed whose gas side
     //  is a cached fixed bed stays out of the exchange.
+    //  Each (name, value) of `variables` is defined as a LIGGGHTS string
+    //  variable before the script is read (e.g. restartFile).
     DemSession(MPI_Comm comm, const std::string& inputScript,
                const std::string& logFile, const std::string& screenFile,
-               const std::string& group = "all");
+               const std::string& group = "all",
+               const std::vector<std::pair<std::string, std::string>>& variables = {});
     ~DemSession();
     DemSession(const DemSession&) = delete;
     DemSession& operator=(const DemSession&) = delete;
@@ -48,6 +52,10 @@ public:
     //- Sets the coupling force [N] of each local particle, in the order of
     //  the last localParticles()
     void setCouplingForces(const std::vector<std::array<double, 3>>& forces);
+
+    //- Sets the DEM's simulation time [s] (after a restart: LIGGGHTS 3.8's
+    //  restart files keep the step count but not the elapsed time)
+    void setTime(double time);
 
     //- Executes one LIGGGHTS command (e.g. write_restart)
     void command(const std::string& line);

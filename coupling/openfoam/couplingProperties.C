@@ -102,8 +102,9 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     if (particles == "liggghts")
     {
         const dictionary& dem = subDict("liggghts");
-        checkKeys(dem, wordList({"inputScript", "group"}));
+        checkKeys(dem, wordList({"inputScript", "group", "restartScript"}));
         demInputScript = dem.get<fileName>("inputScript");
+        demRestartScript = dem.getOrDefault<fileName>("restartScript", fileName::null);
         demGroup = dem.getOrDefault<word>("group", "all");
         smoothingLength = getOrDefault<scalar>("smoothingLength", 0);
         if (!(smoothingLength >= 0))

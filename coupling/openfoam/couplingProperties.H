@@ -25,6 +25,10 @@ Description
     liggghts                        // for particles liggghts
     {
         inputScript "in.liggghts";  // DEM input script, relative to the case
+        restartScript "in.liggghts.restart"; // optional: read instead of
+                                    // inputScript when the run starts from
+                                    // a written time; it must read_restart
+                                    // ${restartFile}
         group       fines;          // optional: the coupled LIGGGHTS group
     }                               // (default all; a frozen bed given as
                                     // fixedBed stays out of the exchange)
@@ -79,6 +83,9 @@ public:
 
     //- DEM input script, relative to the case (particles liggghts)
     fileName demInputScript;
+
+    //- DEM script for a restart (particles liggghts); empty: no restart
+    fileName demRestartScript;
 
     //- The coupled LIGGGHTS group (particles liggghts)
     word demGroup;

@@ -47,6 +47,7 @@ Foam::bedflow::demCoupling::demCoupling
     drag_(::bedflow::coupling::DragLawRegistry::builtIn().create(props.dragLaw)),
     subPoints_(modelPoints(props.voidFraction)),
     nDemSteps_(0),
+    restarted_(false),
     minResponseTime_(VGREAT)
 {
     // Without -parallel OpenFOAM leaves MPI alone: LIGGGHTS needs it
@@ -60,6 +61,34 @@ Foam::bedflow::demCoupling::demCoupling
 
     const fileName caseDir = mesh.time().globalPath();
     const fileName logDir = mesh.time().path();
+
+    // A run that starts from a written time resumes the DEM from the restart
+    // file written with it
+    fileName script = caseDir/props.demInputScript;
+    std::vector<std::pair<std::string, std::string>> variables;
+    if (mesh.time().timeIndex() > 0 || mesh.time().value() > 0)
+    {
+        const fileName restart = restartFile(mesh.time().timeName());
+        if (props.demRestartScript.empty())
+        {
+            FatalIOErrorInFunction(props)
+                << "The run starts from time " << mesh.time().timeName()
+                << ": liggghts/restartScript in " << props.name().c_str()
+                << " must name the DEM script that reads the restart file"
+                << exit(FatalIOError);
+        }
+        if (!isFile(restart))
+        {
+            FatalErrorInFunction
+                << "The run starts from time " << mesh.time().timeName()
+                << " but the DEM restart file " << restart << " of that time"
+                << " does not exist: start from a time written by a coupled"
+                << " run" << exit(FatalError);
+        }
+        script = caseDir/props.demRestartScript;
+        variables.emplace_back("restartFile", restart);
+        Info<< "demCoupling: resuming the DEM from " << restart << nl;
+    }
     try
     {
         dem_.reset
@@ -67,10 +96,11 @@ Foam::bedflow::demCoupling::demCoupling
             new ::bedflow::coupling::DemSession
             (
                 MPI_COMM_WORLD,
-                caseDir/props.demInputScript,
+                script,
                 logDir/"log.liggghts",
                 logDir/"screen.liggghts",
-                props.demGroup
+                props.demGroup,
+                variables
             )
         );
     }
@@ -79,6 +109,11 @@ Foam::bedflow::demCoupling::demCoupling
         FatalIOErrorInFunction(props)
             << e.what() << " (liggghts/inputScript in " << props.name().c_str()
             << ")" << exit(FatalIOError);
+    }
+    if (!variables.empty())
+    {
+        dem_->setTime(mesh.time().value());
+        restarted_ = true;
     }
 
     // The CFD step must hold a whole number of DEM steps
@@ -136,6 +171,26 @@ Foam::bedflow::demCoupling::~demCoupling()
     if (ownsMpi_)
     {
         MPI_Finalize();
+    }
+}
+
+
+Foam::fileName Foam::bedflow::demCoupling::restartFile(const word& timeName) const
+{
+    return mesh_.time().globalPath()/"restart"/("liggghts." + timeName);
+}
+
+
+void Foam::bedflow::demCoupling::write() const
+{
+    if (mesh_.time().writeTime())
+    {
+        const fileName file = restartFile(mesh_.time().timeName());
+        if (Pstream::master())
+        {
+            mkDir(file.path());
+        }
+        dem_->command("write_restart " + file);
     }
 }
 

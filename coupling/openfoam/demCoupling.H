@@ -64,6 +64,7 @@ class demCoupling
     std::unique_ptr<::bedflow::coupling::DragLaw> drag_;
     const std::vector<::bedflow::coupling::SubPoint>& subPoints_;
     label nDemSteps_;
+    bool restarted_;
 
     //- Particles received in the last evolve()
     std::vector<::bedflow::coupling::ParticleRecord> received_;
@@ -92,6 +93,17 @@ public:
 
     //- DEM steps per CFD step
     label nDemSteps() const { return nDemSteps_; }
+
+    //- Whether the DEM resumed from a restart file; the coupling forces in
+    //  effect at the restart time came back with it
+    bool restarted() const { return restarted_; }
+
+    //- The DEM restart file of a write time: <case>/restart/liggghts.<time>
+    fileName restartFile(const word& timeName) const;
+
+    //- At OpenFOAM's write times, write the DEM restart file, so that
+    //  startFrom latestTime resumes both codes at the same time
+    void write() const;
 
     //- Advance the DEM over one CFD step and receive the particles
     void evolve();

@@ -83,12 +83,16 @@ surfaceScalarField alphaPhi("alphaPhi", alphaff*phi);
 alphaf.oldTime();   // keep the old time level: alpha_f changes with the DEM
 #include "updateVoidFraction.H"
 
-// The first DEM interval already feels the initial gas
+// The first DEM interval already feels the initial gas; after a restart the
+// forces in effect at the restart time came back with the DEM's restart file
 if (dem)
 {
     dem->updateDrag(alphaf, U, laminarTransport.nu()(), KdDem, KdUp);
     dem->advise();
-    dem->sendForces(U, p, KdDem, KdUp);
+    if (!dem->restarted())
+    {
+        dem->sendForces(U, p, KdDem, KdUp);
+    }
 }
 
 

@@ -96,6 +96,10 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        if (dem)
+        {
+            dem->write();
+        }
 
         runTime.printExecutionTime(Info);
     }

@@ -55,9 +55,19 @@ add_test(NAME case.validation.settling.smoke.np1
 add_test(NAME case.validation.settling.smoke.np2
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
                  tutorials/validation/settling ${SETTLING}/np2 --smoke -np 2)
+add_test(NAME case.validation.settling.smoke.np4
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/settling ${SETTLING}/np4 --smoke -np 4)
 add_test(NAME case.validation.settling.np1VsNp2
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py trajectories
                  ${SETTLING}/np1/runs/d0.388_r0.3_SN ${SETTLING}/np2/runs/d0.388_r0.3_SN 1e-8)
+add_test(NAME case.validation.settling.np1VsNp4
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py trajectories
+                 ${SETTLING}/np1/runs/d0.388_r0.3_SN ${SETTLING}/np4/runs/d0.388_r0.3_SN 1e-8)
+set_tests_properties(case.validation.settling.smoke.np4 PROPERTIES
+    LABELS "case;parallel" FIXTURES_SETUP settlingNp4 TIMEOUT 300)
+set_tests_properties(case.validation.settling.np1VsNp4 PROPERTIES
+    LABELS "case;parallel" FIXTURES_REQUIRED "settlingNp1;settlingNp4" TIMEOUT 60)
 set_tests_properties(case.validation.settling.quick PROPERTIES
     LABELS "case" FIXTURES_SETUP settlingQuick TIMEOUT 1200)
 set_tests_properties(case.validation.settling.momentumExchange PROPERTIES
@@ -113,3 +123,10 @@ add_test(NAME case.validation.hinderedSettling.smoke.np2
 set_tests_properties(case.validation.hinderedSettling.quick PROPERTIES LABELS "case" TIMEOUT 900)
 set_tests_properties(case.validation.hinderedSettling.smoke.np2 PROPERTIES
     LABELS "case;parallel" TIMEOUT 300)
+
+# Coupled restart: stop at a write time, startFrom latestTime, same result
+add_test(NAME case.coupling.restart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh ${CASE_WORK}/restart)
+set_tests_properties(case.coupling.restart PROPERTIES LABELS "case" TIMEOUT 300)
+
+# Particles outside the mesh are counted and reported (in coupling_errors.sh)

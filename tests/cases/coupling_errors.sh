@@ -58,4 +58,19 @@ check negativeSmoothing 's/^smoothingLength .*/smoothingLength -1;/' "smoothingL
 check missingGroup    's/inputScript "in.liggghts";/&\n    group fines;/' "defines no group 'fines' to couple"
 check unknownDemKey   's/inputScript "in.liggghts";/&\n    screen on;/' "Unknown key 'screen' in .*liggghts"
 
+# Particles outside the mesh are counted and reported at every step, and the
+# run goes on (they feel no gas): a second particle above the column's top
+c="$work/outsideMesh"
+cp -r "$base" "$c"
+top=$(awk '$1=="region" && $2=="domain" {print $9}' "$c/in.liggghts")
+sed -i "s/^region          domain block \(.*\) $top units box/region          domain block \1 $(python3 -c "print($top+0.01)") units box/" "$c/in.liggghts"
+x0=$(awk '$1=="create_atoms" {print $4}' "$c/in.liggghts")
+sed -i "s/^create_atoms .*/&\ncreate_atoms    1 single $x0 $x0 $(python3 -c "print($top+0.005)") units box/" "$c/in.liggghts"
+sed -i "s/^set             atom 1 diameter/set             group all diameter/" "$c/in.liggghts"
+if (cd "$c" && demPimpleFoam > log 2>&1) && grep -q "demCoupling: 1 particles at time .* lie outside the mesh" "$c/log"; then
+    echo "ok   outsideMesh"
+else
+    echo "FAIL outsideMesh: no report of the particle outside the mesh:"; grep -i "outside\|error" "$c/log" | head -5; tail -5 "$c/log"; fails=$((fails+1))
+fi
+
 [ $fails -eq 0 ]
