@@ -52,7 +52,7 @@ MODES = {
     # bed top, freeboard above it, fines count-rate factor, injection time,
     # end time, CFD deltaT, DEM dt, fines K, cells across the O-grid's
     # inner square / radial / per 0.1 m of height
-    "quick": dict(bedTop=0.247, free=0.02, nBox=12, rateFactor=10.0, inject=0.25, end=0.4,
+    "quick": dict(bedTop=0.247, free=0.02, nBox=10, rateFactor=10.0, inject=0.25, end=0.4,
                   cfdDt=2e-4, demDt=1e-6, Kf=1600.0, nIn=6, nR=3, nPer=12,
                   write=0.1),
     "smoke": dict(bedTop=0.090, free=0.01, nBox=8, rateFactor=10.0, inject=0.003, end=0.003,
@@ -394,6 +394,13 @@ def bed():
     (here / "bed.data").write_text("\n".join(lines) + "\n")
     # porosity: global per layer, radial in the column's layers
     counts = {t: sum(1 for b in beads if b[0] == t) for t in (1, 2, 3)}
+    # every layer must reach its top (the pour deletes what lies above it)
+    for t, name, top, d in ((1, "diffuser", Z_CONE, D_DIFFUSER), (2, "extra bed", g["zExtra"], D_EXTRA),
+                            (3, "alumina", g["zBed"], g["dAlu"])):
+        high = max((b[3] for b in beads if b[0] == t), default=-1.0)
+        if high < top - d:
+            sys.exit(f"bed: the {name} layer ends at z = {high:.4f} (highest bead centre), below its top "
+                     f"{top:.4f} less one bead diameter: the pour did not fill it (in.pour: longer stage)")
     print(f"bed: {len(beads)} beads: {counts[1]} of 12 mm, {counts[2]} of 8 mm, {counts[3]} alumina")
     (here / "postProcessing").mkdir(exist_ok=True)
     rep = ["layer,z0,z1,porosity," + ",".join(f"shell{k}" for k in range(1, 11))]

@@ -1,0 +1,29 @@
+#!/bin/bash
+# Case test of tutorials/packedBed/case2 in smoke mode (a thin bed poured by
+# LIGGGHTS, a few coupled CFD steps), in a scratch copy:
+#   packedbed.sh <scratch folder> [Allrun args, e.g. -np 2]
+# Checks (each can fail; the run's own outputs are the data):
+#   - the tutorial's own check: CSV headers, no empty or NaN rows, and the
+#     fines' mass balance injected = inBed + escaped + present, exact in
+#     whole particles on every row (LIGGGHTS' bedflow/massbalance counts)
+#   - the same check run again here on the scratch copy's files
+#   - the injected count follows the set count rate: floor(rate x t) at the
+#     last row (bedflow/inject delivers whole particles, deterministically)
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+dst="$1"; shift
+bash "$here/tutorial.sh" tutorials/packedBed/case2 "$dst" --smoke "$@"
+cd "$dst"
+/usr/bin/python3 "$here/../../tutorials/packedBed/packedbed.py" check
+/usr/bin/python3 - <<'PY'
+import csv, math, pathlib, sys
+g = {w[1]: float(w[3]) for w in (l.split() for l in pathlib.Path("geometry.in").read_text().splitlines())
+     if len(w) == 4 and w[2] == "equal"}
+rows = list(csv.DictReader(open("postProcessing/fines.csv")))
+t, injected = float(rows[-1]["time"]), int(rows[-1]["injected"])
+expected = math.floor(g["fineRate"] * min(t, g["injectStop"]) + 1e-9)
+print(f"injected {injected} fines by t = {t:g} s; count rate {g['fineRate']:g}/s gives {expected}")
+if injected != expected or injected == 0:
+    sys.exit("FAIL: the injected count does not follow the set count rate")
+PY
+echo "packedbed.sh: PASS"
