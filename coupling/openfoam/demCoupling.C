@@ -10,11 +10,20 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 namespace
 {
+double now()
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now().time_since_epoch()
+    ).count();
+}
+
 const std::vector<::bedflow::coupling::SubPoint>& modelPoints(const Foam::word& name)
 {
     return ::bedflow::coupling::subPoints
@@ -27,7 +36,9 @@ const std::vector<::bedflow::coupling::SubPoint>& modelPoints(const Foam::word& 
 
 Foam::label Foam::bedflow::demCoupling::locate(const point& pt, label hint) const
 {
-    if (hint >= 0 && mesh_.pointInCell(pt, hint, polyMesh::CELL_TETS))
+    // The last cell first, with the cheap face-plane test (exact for convex
+    // cells), then the octree
+    if (hint >= 0 && mesh_.pointInCell(pt, hint, polyMesh::FACE_PLANES))
     {
         return hint;
     }
@@ -197,15 +208,31 @@ void Foam::bedflow::demCoupling::write() const
 
 void Foam::bedflow::demCoupling::evolve()
 {
+    const double t0 = now();
     dem_->run(nDemSteps_);
+    const double t1 = now();
     receive();
+    demSeconds_ += t1 - t0;
+    couplingSeconds_ += now() - t1;
+    ++couplingSteps_;
+}
+
+
+void Foam::bedflow::demCoupling::reportTiming() const
+{
+    const label n = max(couplingSteps_, label(1));
+    Info<< "demCoupling timing: " << couplingSteps_ << " coupling steps, DEM "
+        << demSeconds_ << " s, coupling (exchange, location, void fraction,"
+        << " drag, forces) " << couplingSeconds_ << " s = "
+        << 1e3*couplingSeconds_/n << " ms per step (rank 0)" << endl;
 }
 
 
 void Foam::bedflow::demCoupling::receive()
 {
     const scalar L = props_.smoothingLength;
-    received_ = exchange_->toCfd(dem_->localParticles(), L);
+    local_ = dem_->localParticles();
+    received_ = exchange_->toCfd(local_, L);
 
     const label nOutside = returnReduce(label(exchange_->outside().size()), sumOp<label>());
     if (nOutside)
@@ -237,7 +264,9 @@ void Foam::bedflow::demCoupling::receive()
             (
                 c.x() + R*sp.offset[0], c.y() + R*sp.offset[1], c.z() + R*sp.offset[2]
             );
-            const label celli = locate(pt, centre);
+            const bool atCentre =
+                sp.offset[0] == 0 && sp.offset[1] == 0 && sp.offset[2] == 0;
+            const label celli = atCentre ? centre : locate(pt, centre);
             if (celli >= 0)
             {
                 kernelCell_.append(celli);
@@ -251,12 +280,20 @@ void Foam::bedflow::demCoupling::receive()
     // the others: the weights are renormalised with their sum over all CFD
     // ranks, so that volume and drag are conserved
     std::vector<double> partial(received_.size(), 0.0);
+    bool anyPartial = false;
     forAll(received_, k)
     {
         for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
         {
             partial[k] += kernelWeight_[j];
         }
+        anyPartial = anyPartial || mag(partial[k] - 1) > 1e-12;
+    }
+    // Most steps every kernel lies whole on its ranks: one reduction tells,
+    // and the two exchanges are skipped
+    if (!returnReduce(anyPartial, orOp<bool>()))
+    {
+        return;
     }
     const std::vector<double> sum =
         exchange_->scatter(exchange_->gather(partial, 1), 1);
@@ -282,6 +319,7 @@ Foam::bedflow::demCoupling::solidFraction() const
             dimensionedScalar(dimless, Zero)
         )
     );
+    const double tStart = now();
     scalarField& alphap = talphap.ref().field();
     forAll(received_, k)
     {
@@ -292,6 +330,7 @@ Foam::bedflow::demCoupling::solidFraction() const
         }
     }
     alphap /= mesh_.V().field();
+    couplingSeconds_ += now() - tStart;
     return talphap;
 }
 
@@ -374,6 +413,7 @@ void Foam::bedflow::demCoupling::updateDrag
     volVectorField& KdUp
 )
 {
+    const double tStart = now();
     // Partial kernel sums on this rank: weight (1 in all), alpha_f, nu, U
     constexpr int width = 6;
     std::vector<double> partial(width*received_.size(), 0.0);
@@ -395,7 +435,7 @@ void Foam::bedflow::demCoupling::updateDrag
     const std::vector<double> total = exchange_->gather(partial, width);
 
     // On the particle's own DEM rank: the drag law with the kernel averages
-    const auto local = dem_->localParticles();
+    const auto& local = local_;
     std::vector<double> Cp(local.size(), 0.0);
     for (std::size_t i = 0; i < local.size(); ++i)
     {
@@ -442,6 +482,7 @@ void Foam::bedflow::demCoupling::updateDrag
     }
     Kd.correctBoundaryConditions();
     KdUp.correctBoundaryConditions();
+    couplingSeconds_ += now() - tStart;
 }
 
 
@@ -453,6 +494,7 @@ void Foam::bedflow::demCoupling::sendForces
     const volVectorField& KdUp
 )
 {
+    const double tStart = now();
     const volVectorField gradp(fvc::grad(p));
     const scalarField& V = mesh_.V();
     const scalar rho = props_.rhoGas;
@@ -487,4 +529,5 @@ void Foam::bedflow::demCoupling::sendForces
         << " N, momentum source on gas " << sourceOnGas << " N" << endl;
 
     dem_->setCouplingForces(exchange_->toDem(forces));
+    couplingSeconds_ += now() - tStart;
 }

@@ -66,7 +66,9 @@ class demCoupling
     label nDemSteps_;
     bool restarted_;
 
-    //- Particles received in the last evolve()
+    //- This rank's DEM particles and the particles received, as of the
+    //  last evolve()
+    std::vector<::bedflow::coupling::ParticleRecord> local_;
     std::vector<::bedflow::coupling::ParticleRecord> received_;
 
     //- Kernel of each received particle on this rank (CSR): cells and
@@ -81,6 +83,11 @@ class demCoupling
     //- Smallest m_p/C_p seen on this rank [s]
     scalar minResponseTime_;
 
+    //- Wall time spent [s]: in the DEM, in the coupling (exchange,
+    //  location, void fraction, drag, forces), and the coupling steps
+    mutable double demSeconds_ = 0, couplingSeconds_ = 0;
+    mutable label couplingSteps_ = 0;
+
     //- Last cell of each particle by tag, for tracking
     Map<label> lastCell_;
 
@@ -90,6 +97,9 @@ public:
 
     demCoupling(const fvMesh& mesh, const couplingProperties& props);
     ~demCoupling();
+
+    //- Print the time spent in the DEM and in the coupling so far
+    void reportTiming() const;
 
     //- DEM steps per CFD step
     label nDemSteps() const { return nDemSteps_; }

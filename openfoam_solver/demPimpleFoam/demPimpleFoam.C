@@ -104,6 +104,11 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    if (dem)
+    {
+        dem->reportTiming();
+    }
+
     Info<< "End\n" << endl;
 
     return 0;

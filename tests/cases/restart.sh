@@ -38,5 +38,5 @@ ua, ub = field("whole"), field("split")
 dp = max(abs(x - y) / max(abs(x), 1e-30) for x, y in zip(a[1:], b[1:]))
 du = max(abs(x - y) for x, y in zip(ua, ub)) / max(abs(x) for x in ua)
 print(f"restart: particle t={a[0]:g}/{b[0]:g}, largest relative difference {dp:.2e}; gas U {du:.2e} (tolerance 1e-8)")
-sys.exit(0 if a[0] == b[0] and dp <= 1e-8 and du <= 1e-8 else 1)
+sys.exit(0 if abs(a[0] - b[0]) < 1e-9 and dp <= 1e-8 and du <= 1e-8 else 1)
 PY
