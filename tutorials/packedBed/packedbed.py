@@ -12,6 +12,8 @@
   packedbed.py results               postProcessing/holdUp.csv, fines.csv,
                                      pressureDrop.csv from the raw outputs
   packedbed.py check                 mass balance and CSV headers (exit 1 if wrong)
+  packedbed.py fractions CASEDIR...  share of the injected fines held in area 2
+                                     and carried above it, per case
 
 Geometry (z up, origin at the bottom of the diffuser): conical diffuser
 0.040 -> 0.100 over 0.05196 filled with 12 mm beads, column of 0.100.
@@ -42,6 +44,8 @@ CASES = {
     #       fines after 30 s (text), K_n (deck) [N/m]
     "case2": dict(model="B", D=0.00448, rhoD=1106.0, d=0.000596, rhod=1369.0,
                   uf=0.88, count30=14430, Kdeck=4000.0),
+    "case3": dict(model="B", D=0.00368, rhoD=1732.0, d=0.000596, rhod=1369.0,
+                  uf=0.88, count30=14430, Kdeck=2000.0),
 }
 
 # ---- what the quick and smoke modes change ----------------------------------
@@ -511,6 +515,30 @@ def check():
     return 0 if ok else 1
 
 
+def fractions(dirs):
+    """Fractions of the injected fines held in area 2 and carried above it,
+    at the end of each case's run: the study's qualitative findings order
+    area 2 as case 3 > case 1 > case 2, and above area 2 the other way."""
+    out = []
+    for d in dirs:
+        d = pathlib.Path(d)
+        env = {k: v.strip('"') for k, v in (l.split("=", 1) for l in (d / "setup.env").read_text().splitlines() if l)}
+        g = {w[1]: float(w[3]) for w in (l.split() for l in (d / "geometry.in").read_text().splitlines())
+             if len(w) == 4 and w[2] == "equal"}
+        areas = [float(z) for z in env["AREAS"].split()]
+        hold = list(csv.DictReader((d / "postProcessing" / "holdUp.csv").open()))[-1]
+        fines = list(csv.DictReader((d / "postProcessing" / "fines.csv").open()))[-1]
+        vFine = math.pi / 6 * g["dFine"] ** 3
+        injected = int(fines["injected"]) * vFine
+        vol = lambda k: float(hold[f"area{k}"]) / 100 * area_volume(areas[k - 1], areas[k])
+        f2 = vol(2) / injected
+        above = (sum(vol(k) for k in (3, 4, 5)) + (int(fines["escaped"]) + int(fines["present"])) * vFine) / injected
+        out.append((d.name, f2, above))
+        print(f"{d.name}: t = {float(hold['time']):g} s, {fines['injected']} fines injected: "
+              f"{100 * f2:.2f} % held in area 2, {100 * above:.2f} % carried above it")
+    return out
+
+
 if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
     if cmd == "setup":
@@ -519,6 +547,8 @@ if __name__ == "__main__":
         bed()
     elif cmd == "results":
         results()
+    elif cmd == "fractions":
+        fractions(sys.argv[2:])
     elif cmd == "check":
         sys.exit(check())
     else:
