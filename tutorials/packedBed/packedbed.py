@@ -44,8 +44,6 @@ CASES = {
     #       fines after 30 s (text), K_n (deck) [N/m]
     "case2": dict(model="B", D=0.00448, rhoD=1106.0, d=0.000596, rhod=1369.0,
                   uf=0.88, count30=14430, Kdeck=4000.0),
-    "case3": dict(model="B", D=0.00368, rhoD=1732.0, d=0.000596, rhod=1369.0,
-                  uf=0.88, count30=14430, Kdeck=2000.0),
 }
 
 # ---- what the quick and smoke modes change ----------------------------------
@@ -521,7 +519,7 @@ def fractions(dirs):
     area 2 as case 3 > case 1 > case 2, and above area 2 the other way."""
     out = []
     for d in dirs:
-        d = pathlib.Path(d)
+        d = pathlib.Path(d).resolve()
         env = {k: v.strip('"') for k, v in (l.split("=", 1) for l in (d / "setup.env").read_text().splitlines() if l)}
         g = {w[1]: float(w[3]) for w in (l.split() for l in (d / "geometry.in").read_text().splitlines())
              if len(w) == 4 and w[2] == "equal"}
