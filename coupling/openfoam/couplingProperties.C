@@ -46,6 +46,7 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     alphaMin(1),
     rhoGas(get<scalar>("rhoGas")),
     smoothingLength(0),
+    momentumCoupling("semiImplicit"),
     fixedBedDensity(0)
 {
     if (!(rhoGas > 0))
@@ -75,7 +76,7 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
         ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed"})
       : wordList
         ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed",
-          "liggghts", "smoothingLength"})
+          "liggghts", "smoothingLength", "momentumCoupling"})
     );
     dragLaw = get<word>("dragLaw");
     voidFraction = get<word>("voidFraction");
@@ -107,6 +108,15 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
         demRestartScript = dem.getOrDefault<fileName>("restartScript", fileName::null);
         demGroup = dem.getOrDefault<word>("group", "all");
         smoothingLength = getOrDefault<scalar>("smoothingLength", 0);
+        momentumCoupling = getOrDefault<word>("momentumCoupling", "semiImplicit");
+        if (momentumCoupling != "semiImplicit" && momentumCoupling != "explicit")
+        {
+            FatalIOErrorInFunction(*this)
+                << "Unknown momentumCoupling type " << momentumCoupling
+                << " in " << name().c_str()
+                << ". Valid types are: semiImplicit, explicit"
+                << exit(FatalIOError);
+        }
         if (!(smoothingLength >= 0))
         {
             FatalIOErrorInFunction(*this)

@@ -32,6 +32,8 @@ Description
         group       fines;          // optional: the coupled LIGGGHTS group
     }                               // (default all; a frozen bed given as
                                     // fixedBed stays out of the exchange)
+    momentumCoupling semiImplicit;  // liggghts only, optional: semiImplicit
+                                    // (default) | explicit
     smoothingLength 0;              // liggghts only, optional [m]: spread each
                                     // particle's volume and drag over a sphere
                                     // of this radius (0: off)
@@ -74,6 +76,9 @@ public:
     //- Radius of the sphere over which a moving particle's volume and drag
     //  are spread, when larger than the particle [m]; 0: off
     scalar smoothingLength;
+
+    //- semiImplicit (drag coefficient in the gas matrix) or explicit
+    word momentumCoupling;
 
     //- Fixed-bed particle file (empty without a fixed bed)
     fileName fixedBedFile;

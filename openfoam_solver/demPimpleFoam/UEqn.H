@@ -1,15 +1,24 @@
 // Gas momentum, volume averaged (the alpha_f grad p form):
 //   ddt(alpha_f U) + div(alpha_f phi U) - div(alpha_f nu grad U)
 //     = -alpha_f grad p + alpha_f g - Kd (U - U_p)
-// Drag is semi-implicit: -Kd U through fvm::Sp, KdUp = sum c_p U_p explicit
-// (zero for a fixed bed). The explicit forces enter as face fluxes (phiForces) so that
-// pressure and forces balance face by face, as in DPMFoam.
+// Drag is semi-implicit by default: -Kd U through fvm::Sp, KdUp = sum c_p U_p
+// explicit (zero for a fixed bed). With momentumCoupling explicit the moving
+// particles' drag is all explicit, -KdDem U0 + KdUp with U0 the gas velocity
+// at the start of the step, which the particles' forces then use as well.
+// The explicit forces enter as face fluxes (phiForces) so that pressure and
+// forces balance face by face, as in DPMFoam.
 
 if (bed)
 {
     bed->updateDragCoefficient(alphaf, U, laminarTransport.nu()(), KdBed);
 }
-Kd = KdBed + KdDem;
+const bool explicitDrag = coupling.momentumCoupling == "explicit";
+Kd = KdBed + (explicitDrag ? 0 : 1)*KdDem;
+const volVectorField KdUpExplicit
+(
+    "KdUpExplicit",
+    KdUp - (explicitDrag ? 1 : 0)*KdDem*U.oldTime()
+);
 
 const volScalarField alphafNu("alphafNu", alphaf*laminarTransport.nu());
 
@@ -35,7 +44,7 @@ surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 surfaceScalarField phiForces
 (
     "phiForces",
-    fvc::flux(rAU*KdUp) + alphaff*rAUf*(g & mesh.Sf())
+    fvc::flux(rAU*KdUpExplicit) + alphaff*rAUf*(g & mesh.Sf())
 );
 
 if (pimple.momentumPredictor())

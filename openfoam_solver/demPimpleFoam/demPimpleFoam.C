@@ -92,7 +92,12 @@ int main(int argc, char *argv[])
         }
         if (dem)
         {
-            dem->sendForces(U, p, KdDem, KdUp);
+            // the gas velocity the gas's drag source used
+            dem->sendForces
+            (
+                coupling.momentumCoupling == "explicit" ? U.oldTime() : U,
+                p, KdDem, KdUp
+            );
         }
 
         runTime.write();

@@ -130,3 +130,9 @@ add_test(NAME case.coupling.restart
 set_tests_properties(case.coupling.restart PROPERTIES LABELS "case" TIMEOUT 300)
 
 # Particles outside the mesh are counted and reported (in coupling_errors.sh)
+
+# Explicit momentum coupling: the gas source and the particle drag use the
+# same (start-of-step) gas velocity, so momentum is exchanged exactly too
+add_test(NAME case.coupling.explicitMomentum
+         COMMAND bash -c "set -e; rm -rf ${CASE_WORK}/explicit; mkdir -p ${CASE_WORK}/explicit; cp -r ${PROJECT_SOURCE_DIR}/tutorials/validation/settling ${CASE_WORK}/explicit/tut; cd ${CASE_WORK}/explicit/tut; ./settling.py make e 0.388e-3 0.3 SchillerNaumann 0.02 divided 2 1 explicit; cd runs/e; blockMesh > log.blockMesh 2>&1; demPimpleFoam > log.demPimpleFoam 2>&1; /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py momentum log.demPimpleFoam")
+set_tests_properties(case.coupling.explicitMomentum PROPERTIES LABELS "case" TIMEOUT 300)

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Single fines settling in still air: make the runs and evaluate them.
 
-  settling.py make RUN d ratio dragLaw endTime [voidFraction smoothing/dx]
+  settling.py make RUN d ratio dragLaw endTime [voidFraction smoothing/dx [nprocs [momentumCoupling]]]
                                                  writes runs/RUN from template/
   settling.py evaluate RUN...                    writes postProcessing/settling.csv
 
@@ -37,7 +37,8 @@ def schiller_naumann_velocity(d, rho_p=RHO_P):
     return v
 
 
-def make(run, d, ratio, law, end_time, void_fraction="centre", smoothing_cells="0", nprocs="1"):
+def make(run, d, ratio, law, end_time, void_fraction="centre", smoothing_cells="0", nprocs="1",
+         momentum="semiImplicit"):
     d, ratio, end_time = float(d), float(ratio), float(end_time)
     v_ref = schiller_naumann_velocity(d)
     dx = d / ratio
@@ -56,6 +57,7 @@ def make(run, d, ratio, law, end_time, void_fraction="centre", smoothing_cells="
         "@PRINT_EVERY@": str(n_dem), "@VOID_FRACTION@": void_fraction,
         "@SMOOTHING@": f"{float(smoothing_cells) * dx:.6g}",
         "@PROCESSORS@": "1 1 1" if int(nprocs) == 1 else f"{nprocs} 1 1",
+        "@MOMENTUM@": momentum,
     }
     dst = here / "runs" / run
     if dst.exists():
