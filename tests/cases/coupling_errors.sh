@@ -12,10 +12,10 @@ cp -r "$BEDFLOW_DIR/tutorials/validation/fixedBedErgun" "$base"
 (cd "$base" && ./makeLatticeBed && blockMesh > log.blockMesh 2>&1) || exit 1
 
 fails=0
-check() {   # check <name> <sed expression on couplingProperties> <expected text>
-    local c="$work/$1"
+check() {   # check <name> <sed expression> <expected text> [file to edit]
+    local c="$work/$1" file="${4:-constant/couplingProperties}"
     cp -r "$base" "$c"
-    sed -i "$2" "$c/constant/couplingProperties"
+    sed -i "$2" "$c/$file"
     if (cd "$c" && demPimpleFoam > log 2>&1); then
         echo "FAIL $1: demPimpleFoam accepted it"; fails=$((fails+1)); return
     fi
@@ -39,20 +39,9 @@ cp -r "$BEDFLOW_DIR/tutorials/validation/settling" "$tut"
 (cd "$tut" && ./settling.py make base 0.388e-3 0.3 SchillerNaumann 0.01 divided 2 \
     && cd runs/base && blockMesh > log.blockMesh 2>&1) || exit 1
 base="$tut/runs/base"
-cp "$base/system/controlDict" "$work/controlDict.orig"
-checkC() {   # like check, but edits system/controlDict
-    local c="$work/$1"
-    cp -r "$base" "$c"; cp "$work/controlDict.orig" "$c/system/controlDict"
-    sed -i "$2" "$c/system/controlDict"
-    if (cd "$c" && demPimpleFoam > log 2>&1); then
-        echo "FAIL $1: demPimpleFoam accepted it"; fails=$((fails+1)); return
-    fi
-    if grep -q -- "$3" "$c/log"; then echo "ok   $1"
-    else echo "FAIL $1: no '$3' in the output:"; tail -n 15 "$c/log"; fails=$((fails+1)); fi
-}
-checkC dtNotMultiple  's/^deltaT .*/deltaT 2.5e-5;/' "The CFD time step 2.5e-05 s .* is not a multiple of the DEM time step 1e-05 s"
-checkC responseTime   's/^deltaT .*/deltaT 0.3;/' "The CFD step 0.3 s is .* times the fastest particle response time"
-checkC adjustTimeStep 's/^adjustTimeStep .*/adjustTimeStep yes;/' "adjustTimeStep yes cannot be used with particles liggghts"
+check dtNotMultiple   's/^deltaT .*/deltaT 2.5e-5;/' "The CFD time step 2.5e-05 s .* is not a multiple of the DEM time step 1e-05 s" system/controlDict
+check responseTime    's/^deltaT .*/deltaT 0.3;/' "The CFD step 0.3 s is .* times the fastest particle response time" system/controlDict
+check adjustTimeStep  's/^adjustTimeStep .*/adjustTimeStep yes;/' "adjustTimeStep yes cannot be used with particles liggghts" system/controlDict
 check missingScript   's/in.liggghts/in.missing/' "cannot read the DEM input script .*in.missing"
 check negativeSmoothing 's/^smoothingLength .*/smoothingLength -1;/' "smoothingLength -1 .* must be >= 0"
 check missingGroup    's/inputScript "in.liggghts";/&\n    group fines;/' "defines no group 'fines' to couple"
