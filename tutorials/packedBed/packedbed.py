@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Geometry, bed and results of the packed-bed tutorials (spec section 2).
 
-  packedbed.py setup CASE MODE [ogrid] writes system/blockMeshDict, cone.stl (the
-                                     diffuser wall for LIGGGHTS), geometry.in
+  packedbed.py setup CASE MODE [ogrid] writes system/blockMeshDict, topoSetDict,
+                                     geometry.in
                                      (LIGGGHTS variables), system/runParameters
                                      (times and taps for controlDict) and
                                      setup.env; prints what differs from the study
@@ -245,21 +245,6 @@ actions
 """
 
 
-def cone_stl(n=96):
-    """The diffuser's side as triangles (inscribed polygon of n sides)."""
-    lines = ["solid diffuser"]
-    for k in range(n):
-        a0, a1 = 2 * math.pi * k / n, 2 * math.pi * (k + 1) / n
-        p = [(R_IN * math.cos(a0), R_IN * math.sin(a0), 0.0), (R_IN * math.cos(a1), R_IN * math.sin(a1), 0.0),
-             (R_COL * math.cos(a1), R_COL * math.sin(a1), Z_CONE), (R_COL * math.cos(a0), R_COL * math.sin(a0), Z_CONE)]
-        for tri in ((p[0], p[1], p[2]), (p[0], p[2], p[3])):
-            lines.append("  facet normal 0 0 0\n    outer loop")
-            lines += [f"      vertex {x:.9g} {y:.9g} {z:.9g}" for x, y, z in tri]
-            lines.append("    endloop\n  endfacet")
-    lines.append("endsolid diffuser")
-    return "\n".join(lines) + "\n"
-
-
 def setup(case, mode, mesh="box"):
     c, m = CASES[case], MODES[mode]
     top, areas, taps = mode_geometry(mode)
@@ -273,7 +258,6 @@ def setup(case, mode, mesh="box"):
         bm = block_mesh([0.0, Z_CONE, zTop], nz, m)
     (here / "system" / "blockMeshDict").write_text(bm)
     (here / "system" / "topoSetDict").write_text(topo_set(zTop, dxMesh))
-    (here / "cone.stl").write_text(cone_stl())
     extraTop = min(Z_EXTRA_TOP, top) if c["model"] == "B" else Z_CONE
     if mode == "smoke":
         extraTop = 0.080
@@ -290,7 +274,7 @@ def setup(case, mode, mesh="box"):
         "nExtra": math.ceil(1.15 * 0.6 * area_volume(Z_CONE, extraTop) / (math.pi / 6 * D_EXTRA ** 3)),
         "nAlu": math.ceil(1.15 * 0.6 * area_volume(extraTop, top) / (math.pi / 6 * c["D"] ** 3)),
         "every": max(1, round(m["write"] / m["demDt"] / 50)),
-        "impact": 3.0,
+        "impact": 3.0, "dxMesh": dxMesh,
         "gasRho": RHO_GAS, "gasMu": MU_GAS,
     }
     v["areas"] = " ".join(f"{z:.6g}" for z in areas)
@@ -341,9 +325,15 @@ def read_dump(path):
     return [(int(r[1]), float(r[2]), float(r[3]), float(r[4]), float(r[5])) for r in rows[start:]]
 
 
-def porosity(beads, z0, z1, rmax, nr_bins, samples, seed=7):
-    """Void fraction by point sampling: global and per radial shell."""
+def porosity(beads, z0, z1, rmax, nr_bins, samples, dxMesh, seed=7):
+    """Void fraction by point sampling: global and per radial shell, over
+    the column's gas cells (the stair-stepped domain the beads fill)."""
     rng = random.Random(seed)
+
+    def in_domain(px, py):
+        cx = -R_COL + (math.floor((px + R_COL) / dxMesh) + 0.5) * dxMesh
+        cy = -R_COL + (math.floor((py + R_COL) / dxMesh) + 0.5) * dxMesh
+        return math.hypot(cx, cy) <= R_COL
     cell = 0.006
     grid = {}
     for (_, x, y, z, r) in beads:
@@ -369,6 +359,8 @@ def porosity(beads, z0, z1, rmax, nr_bins, samples, seed=7):
         rr = rmax * math.sqrt(rng.random())
         a = 2 * math.pi * rng.random()
         pz = z0 + (z1 - z0) * rng.random()
+        if not in_domain(rr * math.cos(a), rr * math.sin(a)):
+            continue
         b = min(nr_bins - 1, int((rmax - rr) / (rmax / nr_bins)))   # shell 0 at the wall
         total[b] += 1
         if solid(rr * math.cos(a), rr * math.sin(a), pz):
@@ -411,7 +403,7 @@ def bed():
     for name, z0, z1, d in layers:
         if z1 - z0 < 2 * d:
             continue
-        glob, radial = porosity(beads, z0, z1, R_COL, 10, 60000)
+        glob, radial = porosity(beads, z0, z1, R_COL, 10, 60000, g["dxMesh"])
         rep.append(f"{name},{z0:.4g},{z1:.4g},{glob:.4f}," + ",".join(f"{p:.4f}" for p in radial))
         print(f"porosity {name} (z {z0:.3f}-{z1:.3f}): global {glob:.4f}; radial, 10 shells of "
               f"{R_COL / 10 * 1000:.1f} mm from the wall inwards: " + " ".join(f"{p:.3f}" for p in radial))
