@@ -13,6 +13,8 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 
@@ -22,6 +24,30 @@ namespace {
 LAMMPS_NS::Fix* createCouplingForce(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg)
 {
     return new bedflow::FixCouplingForce(lmp, narg, arg);
+}
+
+// LIGGGHTS stops a run on an input or runtime error by printing to its own
+// screen and log files and calling exit(). Those files are not the solver's
+// log, so the reason would stay hidden: while a session lives, an exit
+// handler repeats LIGGGHTS' ERROR lines on the solver's stderr.
+std::string activeScreenFile;
+
+void reportLiggghtsError()
+{
+    if (activeScreenFile.empty()) {
+        return;
+    }
+    std::ifstream in(activeScreenFile);
+    std::string line, errors;
+    while (std::getline(in, line)) {
+        if (line.rfind("ERROR", 0) == 0) {
+            errors += "  " + line + "\n";
+        }
+    }
+    if (!errors.empty()) {
+        std::fprintf(stderr, "\nLIGGGHTS stopped the run:\n%s(its output: %s)\n",
+                     errors.c_str(), activeScreenFile.c_str());
+    }
 }
 }  // namespace
 
@@ -43,6 +69,9 @@ DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
         throw std::runtime_error("cannot read the DEM input script " + inputScript);
     }
     MPI_Comm_dup(comm, &impl_->comm);
+    static const bool handlerInstalled = std::atexit(reportLiggghtsError) == 0;
+    (void)handlerInstalled;
+    activeScreenFile = screenFile;
     std::vector<std::string> args{"liggghts", "-log", logFile, "-screen", screenFile};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
@@ -68,6 +97,7 @@ DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
 
 DemSession::~DemSession()
 {
+    activeScreenFile.clear();
     delete impl_->lmp;
     if (impl_->comm != MPI_COMM_NULL) MPI_Comm_free(&impl_->comm);
 }

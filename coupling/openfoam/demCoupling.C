@@ -36,11 +36,22 @@ const std::vector<::bedflow::coupling::SubPoint>& modelPoints(const Foam::word& 
 
 Foam::label Foam::bedflow::demCoupling::locate(const point& pt, label hint) const
 {
-    // The last cell first, with the cheap face-plane test (exact for convex
-    // cells), then the octree
-    if (hint >= 0 && mesh_.pointInCell(pt, hint, polyMesh::FACE_PLANES))
+    // The hint cell (last cell, or the particle's centre cell for its
+    // kernel points) and its neighbours first, with the cheap face-plane
+    // test (exact for convex cells), then the octree
+    if (hint >= 0)
     {
-        return hint;
+        if (mesh_.pointInCell(pt, hint, polyMesh::FACE_PLANES))
+        {
+            return hint;
+        }
+        for (const label nbr : mesh_.cellCells()[hint])
+        {
+            if (mesh_.pointInCell(pt, nbr, polyMesh::FACE_PLANES))
+            {
+                return nbr;
+            }
+        }
     }
     return mesh_.findCell(pt, polyMesh::CELL_TETS);
 }
@@ -153,6 +164,7 @@ Foam::bedflow::demCoupling::demCoupling
     // not later on whichever rank first holds a particle
     (void)mesh.tetBasePtIs();
     (void)mesh.cellTree();
+    (void)mesh.cellCells();
 
     // Each rank's CFD box, shared once
     const boundBox bb(mesh.points(), false);
@@ -200,6 +212,15 @@ void Foam::bedflow::demCoupling::write() const
         if (Pstream::master())
         {
             mkDir(file.path());
+        }
+        if (dem_->totalParticles() == 0)
+        {
+            // LIGGGHTS 3.8 cannot write a restart without atoms
+            Warning
+                << "demCoupling: no particles left at time "
+                << mesh_.time().timeName() << ": no DEM restart written"
+                << endl;
+            return;
         }
         dem_->command("write_restart " + file);
     }

@@ -46,6 +46,7 @@ check missingScript   's/in.liggghts/in.missing/' "cannot read the DEM input scr
 check negativeSmoothing 's/^smoothingLength .*/smoothingLength -1;/' "smoothingLength -1 .* must be >= 0"
 check missingGroup    's/inputScript "in.liggghts";/&\n    group fines;/' "defines no group 'fines' to couple"
 check badMomentum     's/^momentumCoupling .*/momentumCoupling implicit;/' "Unknown momentumCoupling type implicit .*Valid types are: semiImplicit, explicit"
+check demScriptError  's/^timestep .*/&\nfix bogus all no_such_fix_style/' "LIGGGHTS stopped the run:" in.liggghts
 check unknownDemKey   's/inputScript "in.liggghts";/&\n    screen on;/' "Unknown key 'screen' in .*liggghts"
 
 # Particles outside the mesh are counted and reported at every step, and the
