@@ -5,11 +5,12 @@
 // explicit (zero for a fixed bed). With momentumCoupling explicit the moving
 // particles' drag is all explicit, -KdDem U0 + KdUp with U0 the gas velocity
 // at the start of the step, which the particles' forces then use as well.
-// The explicit forces enter the pressure equation as face fluxes
-// (phiForces), as in DPMFoam; the cell velocity is corrected with the cell
-// pressure gradient alpha_f grad(p), as pimpleFoam does: the face-flux
-// reconstruction of the pressure gradient that DPMFoam uses there diverged
-// within a few steps on non-orthogonal meshes (O-grids).
+// The explicit forces enter as face fluxes (phiForces) so that pressure and
+// forces balance face by face, as in DPMFoam.
+// Known issue: this face-flux form diverges within a few steps on strongly
+// non-orthogonal meshes (a sheared box, the O-grid); correcting U with the
+// cell gradient alpha_f grad(p) instead is stable there but made 1 and 2
+// ranks differ by 1e-6 on the ergun case (see issue 5's notes).
 
 if (bed)
 {
@@ -56,7 +57,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct(phiForces/rAUf) - alphaf*fvc::grad(p)
+        fvc::reconstruct(phiForces/rAUf - alphaff*fvc::snGrad(p)*mesh.magSf())
     );
 
     fvOptions.correct(U);

@@ -46,7 +46,7 @@ while (pimple.correctNonOrthogonal())
 
         p.relax();
 
-        U = HbyA + rAU*(fvc::reconstruct(phiForces/rAUf) - alphaf*fvc::grad(p));
+        U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaff)/rAUf);
         U.correctBoundaryConditions();
         fvOptions.correct(U);
     }
