@@ -22,7 +22,8 @@ Foam::bedflow::fixedBed::fixedBed
     cellParticles_(mesh.nCells()),
     cellShares_(mesh.nCells()),
     nParticles_(0),
-    nOutside_(0)
+    nOutside_(0),
+    volumeInMesh_(0)
 {
     const fileName& file = props.fixedBedFile;
     std::ifstream in(file.c_str());
@@ -98,6 +99,10 @@ Foam::bedflow::fixedBed::fixedBed
             lostVolume += (1 - placed[i])*pow3(diameters_[i]);
         }
     }
+
+    // the beads' volume inside the mesh, as the void fraction counts it;
+    // the bed never moves, so once
+    volumeInMesh_ = gSum(solidFraction()().field()*mesh.V().field());
 
     Info<< "fixedBed: " << nParticles_ << " particles from " << file
         << ", void-fraction model " << props.voidFraction

@@ -49,6 +49,7 @@ class fixedBed
     scalarField diameters_;
     label nParticles_;
     label nOutside_;
+    scalar volumeInMesh_;   //!< the beads' volume inside the mesh [m3]
 
 public:
 

@@ -7,10 +7,8 @@ here="$(cd "$(dirname "$0")" && pwd)"
 export BEDFLOW_DIR="$(cd "$here/../.." && pwd)"
 work="$1"; mode="${2:-serial}"
 run() {   # run <name> [Allrun args]
-    local dst="$work/$1"; shift
-    rm -rf "$dst"; mkdir -p "$work"
-    cp -r "$BEDFLOW_DIR/tutorials/smoke/channel" "$dst"
-    "$dst/Allrun" "$@"
+    local name="$1"; shift
+    bash "$here/tutorial.sh" tutorials/smoke/channel "$work/$name" "$@"
 }
 case "$mode" in
     serial)

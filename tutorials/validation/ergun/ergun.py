@@ -15,12 +15,16 @@ away from the bed's bottom and top). Tolerances (issue 5): Gidaspow within
 inlet-outlet pressure drop times the cross-section equals the force of the
 gas on the bed within 1 % (the sides are periodic: no wall shear).
 """
-import math, pathlib, re, shutil, sys
+import math, os, pathlib, re, sys
+
+here = pathlib.Path(__file__).resolve().parent
+
+sys.path.insert(0, os.path.join(os.environ.get("BEDFLOW_DIR", str(here.parents[2])), "bin", "tools"))
+from caseTemplate import instantiate  # noqa: E402
 
 RHO, MU, D = 1.2, 1.8e-5, 4.48e-3
 L = 0.0448                      # periodic box side [m]
 Z_FIT = (0.0134, 0.0717)        # interior cells used for slope and porosity
-here = pathlib.Path(__file__).resolve().parent
 
 
 def bed():
@@ -45,12 +49,7 @@ def bed():
 
 def make(run, u, law):
     dst = here / "runs" / run
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(here / "template", dst)
-    for f in dst.rglob("*"):
-        if f.is_file():
-            f.write_text(f.read_text().replace("@U@", u).replace("@DRAG_LAW@", law))
+    instantiate(here / "template", dst, {"@U@": u, "@DRAG_LAW@": law})
     (dst / "run.info").write_text(f"U={u}\ndragLaw={law}\n")
 
 

@@ -18,12 +18,16 @@ equally spaced samples at the end of the run (the approach to terminal
 velocity is close to exponential), or the last sample when the three differ
 by less than 1e-6 m/s.
 """
-import math, pathlib, re, shutil, sys
+import math, os, pathlib, re, sys
+
+here = pathlib.Path(__file__).resolve().parent
+
+sys.path.insert(0, os.path.join(os.environ.get("BEDFLOW_DIR", str(here.parents[2])), "bin", "tools"))
+from caseTemplate import instantiate  # noqa: E402
 
 RHO_F, MU, G, RHO_P = 1.2, 1.8e-5, 9.81, 1369.0
 N_ACROSS = 3          # cells across the column
 DEM_DT = 1e-5         # DEM step [s]
-here = pathlib.Path(__file__).resolve().parent
 
 
 def schiller_naumann_velocity(d, rho_p=RHO_P):
@@ -60,15 +64,7 @@ def make(run, d, ratio, law, end_time, void_fraction="centre", smoothing_cells="
         "@MOMENTUM@": momentum,
     }
     dst = here / "runs" / run
-    if dst.exists():
-        shutil.rmtree(dst)
-    shutil.copytree(here / "template", dst)
-    for f in dst.rglob("*"):
-        if f.is_file():
-            text = f.read_text()
-            for k, v in subs.items():
-                text = text.replace(k, v)
-            f.write_text(text)
+    instantiate(here / "template", dst, subs)
     header = (here / "template" / "system" / "controlDict").read_text().split("application")[0]
     (dst / "system" / "blockMeshDict").write_text(header.replace("controlDict", "blockMeshDict") + f"""
 // Column of {N_ACROSS} x {N_ACROSS} x {nz} cells of {dx:.6g} m (d_p/dx = {ratio:g})
