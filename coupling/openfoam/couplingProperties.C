@@ -29,6 +29,68 @@ void Foam::bedflow::couplingProperties::checkKeys
 }
 
 
+void Foam::bedflow::couplingProperties::readAdvisor()
+{
+    const wordList checks({"responseTime", "cellSize", "courant", "bedLift"});
+    advisor_.set("responseTime", "refuse");
+    advisor_.set("cellSize", "warn");
+    advisor_.set("courant", "warn");
+    advisor_.set("bedLift", "warn");
+    if (!found("advisor"))
+    {
+        return;
+    }
+    const dictionary& dict = subDict("advisor");
+    checkKeys(dict, checks);
+    for (const word& check : dict.toc())
+    {
+        const word action = dict.get<word>(check);
+        if (action != "refuse" && action != "warn" && action != "off")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown advisor action '" << action << "' for " << check
+                << " in " << dict.name().c_str()
+                << ". Valid actions are: refuse, warn, off"
+                << exit(FatalIOError);
+        }
+        advisor_.set(check, action);
+    }
+}
+
+
+const Foam::word& Foam::bedflow::couplingProperties::advisorAction
+(
+    const word& check
+) const
+{
+    return advisor_[check];
+}
+
+
+void Foam::bedflow::couplingProperties::advise
+(
+    const word& check,
+    const std::string& message,
+    bool always
+) const
+{
+    const word& action = advisorAction(check);
+    if (action == "refuse")
+    {
+        FatalErrorInFunction
+            << "Advisor (" << check << "): " << message.c_str()
+            << ". Refused; set advisor { " << check << " warn; } in "
+            << name().c_str() << " to run anyway"
+            << exit(FatalError);
+    }
+    if (action == "warn" && (always || warned_.insert(check)))
+    {
+        Warning
+            << "Advisor (" << check << "): " << message.c_str() << endl;
+    }
+}
+
+
 Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
 :
     IOdictionary
@@ -47,8 +109,11 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     rhoGas(get<scalar>("rhoGas")),
     smoothingLength(0),
     momentumCoupling("semiImplicit"),
+    momentumForm("alphaGradP"),
     fixedBedDensity(0)
 {
+    readAdvisor();
+
     if (!(rhoGas > 0))
     {
         FatalIOErrorInFunction(*this)
@@ -58,7 +123,7 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
 
     if (particles == "none")
     {
-        checkKeys(*this, wordList({"particles", "rhoGas"}));
+        checkKeys(*this, wordList({"particles", "rhoGas", "advisor"}));
         return;
     }
     if (particles != "fixedBed" && particles != "liggghts")
@@ -73,11 +138,22 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
         *this,
         particles == "fixedBed"
       ? wordList
-        ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed"})
+        ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed",
+          "momentumForm", "advisor"})
       : wordList
         ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed",
-          "liggghts", "smoothingLength", "momentumCoupling"})
+          "liggghts", "smoothingLength", "momentumCoupling", "momentumForm",
+          "advisor"})
     );
+    momentumForm = getOrDefault<word>("momentumForm", "alphaGradP");
+    if (momentumForm != "alphaGradP" && momentumForm != "gradP")
+    {
+        FatalIOErrorInFunction(*this)
+            << "Unknown momentumForm " << momentumForm << " in "
+            << name().c_str() << ". Valid forms are: alphaGradP (default:"
+            << " -alpha_f grad p on the gas), gradP (-grad p on the gas)"
+            << exit(FatalIOError);
+    }
     dragLaw = get<word>("dragLaw");
     voidFraction = get<word>("voidFraction");
     alphaMin = get<scalar>("alphaMin");

@@ -37,6 +37,18 @@ Description
     smoothingLength 0;              // liggghts only, optional [m]: spread each
                                     // particle's volume and drag over a sphere
                                     // of this radius (0: off)
+    momentumForm    alphaGradP;     // optional: alphaGradP (default; the gas
+                                    // feels -alpha_f grad p, particles the
+                                    // pressure-gradient force) | gradP (the
+                                    // gas feels -grad p, particles drag/alpha_f
+                                    // and buoyancy); docs/coupling.md
+    advisor                         // optional: what each check does when it
+    {                               // fails: refuse | warn | off
+        responseTime refuse;        // CFD step > particle response time
+        cellSize     warn;          // particles too large for the model
+        courant      warn;          // gas Courant number above 1
+        bedLift      warn;          // gas force on the fixed bed > its weight
+    }
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
@@ -46,6 +58,8 @@ Description
 
 #include "IOdictionary.H"
 #include "fvMesh.H"
+#include "HashTable.H"
+#include "HashSet.H"
 
 namespace Foam
 {
@@ -80,6 +94,16 @@ public:
     //- semiImplicit (drag coefficient in the gas matrix) or explicit
     word momentumCoupling;
 
+    //- alphaGradP (the study's form, default) or gradP
+    word momentumForm;
+
+    //- True for the gradP form (-grad p on the gas, drag/alpha_f and
+    //  buoyancy on the particles)
+    bool gradPForm() const
+    {
+        return momentumForm == "gradP";
+    }
+
     //- Fixed-bed particle file (empty without a fixed bed)
     fileName fixedBedFile;
 
@@ -97,10 +121,29 @@ public:
 
     explicit couplingProperties(const fvMesh& mesh);
 
+    //- What the advisor does when check (responseTime, cellSize, courant,
+    //  bedLift) fails: refuse, warn or off
+    const word& advisorAction(const word& check) const;
+
+    //- Act on a failed advisor check: a fatal error (refuse), a warning
+    //  (warn; once per check and run unless always) or nothing (off)
+    void advise(const word& check, const std::string& message,
+                bool always = false) const;
+
 private:
+
+    //- Advisor action per check
+    HashTable<word> advisor_;
+
+    //- Checks already warned about
+    mutable wordHashSet warned_;
 
     //- Fatal error for any key of dict not in allowed
     static void checkKeys(const dictionary& dict, const wordList& allowed);
+
+    //- Read the optional advisor sub-dictionary (defaults: responseTime
+    //  refuse, the others warn)
+    void readAdvisor();
 };
 
 } // End namespace bedflow

@@ -6,6 +6,8 @@
 #include "bedflow/coupling/voidFraction/SubPoints.hpp"
 
 #include "fvcGrad.H"
+#include "OStringStream.H"
+#include "uniformDimensionedFields.H"
 #include "mathematicalConstants.H"
 
 #include <mpi.h>
@@ -383,22 +385,23 @@ void Foam::bedflow::demCoupling::advise() const
 
     Info<< "demCoupling advisor:" << nl
         << "    coupling interval / fastest particle response time m_p/C_p: "
-        << ratio << " (refused above 1, accurate below 0.1)" << nl
+        << ratio << " (" << props_.advisorAction("responseTime")
+        << " above 1, accurate below 0.1)" << nl
         << "    largest particle diameter / cell size: " << ratioMax
         << " (void fraction " << props_.voidFraction
         << ", smoothingLength " << props_.smoothingLength << " m)" << endl;
 
     if (ratio > 1)
     {
-        FatalErrorInFunction
-            << "The CFD step " << dt << " s is " << ratio << " times the"
+        OStringStream msg;
+        msg << "the CFD step " << dt << " s is " << ratio << " times the"
             << " fastest particle response time " << tau << " s: the DEM"
             << " would integrate a drag frozen over more than one response"
             << " time (unstable). Use deltaT <= " << 0.1*tau
-            << " s for accuracy, or a shorter coupling interval"
-            << exit(FatalError);
+            << " s for accuracy, or a shorter coupling interval";
+        props_.advise("responseTime", msg.str());
     }
-    if (ratio > 0.1)
+    else if (ratio > 0.1)
     {
         Warning
             << "demCoupling: the CFD step is " << ratio << " of the fastest"
@@ -407,20 +410,20 @@ void Foam::bedflow::demCoupling::advise() const
     }
     if (props_.voidFraction == "centre" && kernelOverCell > 0.3)
     {
-        Warning
-            << "demCoupling: particles up to " << kernelOverCell
+        OStringStream msg;
+        msg << "particles up to " << kernelOverCell
             << " cell sizes across with the centre void-fraction model: it"
             << " lumps each particle into one cell (fit below 0.3); use"
-            << " voidFraction divided and a smoothingLength of 1-2 cells"
-            << endl;
+            << " voidFraction divided and a smoothingLength of 1-2 cells";
+        props_.advise("cellSize", msg.str());
     }
     else if (kernelOverCell > 1)
     {
-        Warning
-            << "demCoupling: particles up to " << kernelOverCell
+        OStringStream msg;
+        msg << "particles up to " << kernelOverCell
             << " cell sizes across and no smoothingLength: set a"
-            << " smoothingLength of at least one particle radius plus a cell"
-            << endl;
+            << " smoothingLength of at least one particle radius plus a cell";
+        props_.advise("cellSize", msg.str());
     }
 }
 
@@ -473,7 +476,10 @@ void Foam::bedflow::demCoupling::updateDrag
         {
             af, mag(Ubar - Up), d, props_.rhoGas, s[2]/s[0]*props_.rhoGas
         };
-        Cp[i] = af*drag_->beta(in)*constant::mathematical::pi/6*d*d*d;
+        // C_p = alpha_f beta V_p; in the gradP form the particle feels the
+        // drag over alpha_f (the pressure-gradient force it then lacks)
+        Cp[i] = (props_.gradPForm() ? 1 : af)*drag_->beta(in)
+               *constant::mathematical::pi/6*d*d*d;
         // response time of the particle to the gas: m_p / C_p
         const scalar mp = local[i].density*constant::mathematical::pi/6*d*d*d;
         if (Cp[i] > 0)
@@ -516,7 +522,16 @@ void Foam::bedflow::demCoupling::sendForces
 )
 {
     const double tStart = now();
-    const volVectorField gradp(fvc::grad(p));
+    // the pressure-gradient force (alphaGradP) or buoyancy (gradP)
+    const bool gradPForm = props_.gradPForm();
+    const tmp<volVectorField> tgradp
+    (
+        gradPForm ? tmp<volVectorField>() : fvc::grad(p)
+    );
+    const vector g =
+        gradPForm
+      ? mesh_.time().lookupObject<uniformDimensionedVectorField>("g").value()
+      : vector::zero;
     const scalarField& V = mesh_.V();
     const scalar rho = props_.rhoGas;
     std::vector<std::array<double, 3>> forces(received_.size(), {0.0, 0.0, 0.0});
@@ -526,13 +541,16 @@ void Foam::bedflow::demCoupling::sendForces
         const auto& q = received_[k];
         const vector Up(q.velocity[0], q.velocity[1], q.velocity[2]);
         const scalar vp = 4.0/3.0*constant::mathematical::pi*pow3(q.radius);
-        vector drag(Zero), gradpForce(Zero);
+        vector drag(Zero), gradpForce(gradPForm ? -vp*rho*g : vector::zero);
         for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
         {
             const label celli = kernelCell_[j];
             const scalar w = kernelWeight_[j];
             drag += w*Cp_[k]*(U[celli] - Up);
-            gradpForce -= w*vp*rho*gradp[celli];
+            if (!gradPForm)
+            {
+                gradpForce -= w*vp*rho*tgradp()[celli];
+            }
         }
         const vector F = drag + gradpForce;
         forces[k] = {F.x(), F.y(), F.z()};

@@ -6,6 +6,7 @@
 #include "IFstream.H"
 #include "mathematicalConstants.H"
 #include "fvcGrad.H"
+#include "OStringStream.H"
 
 #include <fstream>
 #include <sstream>
@@ -169,8 +170,9 @@ void Foam::bedflow::fixedBed::updateDragCoefficient
             {
                 alphaf[celli], mag(U[celli]), d, props_.rhoGas, nu[celli]*props_.rhoGas
             };
-            sum += cellShares_[celli][k]*alphaf[celli]*drag_->beta(in)
-                  *constant::mathematical::pi/6*pow3(d);
+            // alpha_f beta V_p; over alpha_f in the gradP form
+            sum += cellShares_[celli][k]*(props_.gradPForm() ? 1 : alphaf[celli])
+                  *drag_->beta(in)*constant::mathematical::pi/6*pow3(d);
         }
         K[celli] = sum/(V[celli]*props_.rhoGas);
     }
@@ -188,28 +190,41 @@ void Foam::bedflow::fixedBed::reportForces
 ) const
 {
     const scalarField& V = mesh_.V();
-    const volVectorField gradp(fvc::grad(p));
+    // the pressure-gradient force (alphaGradP) or buoyancy (gradP form)
+    const bool gradPForm = props_.gradPForm();
+    const tmp<volVectorField> tgradp
+    (
+        gradPForm ? tmp<volVectorField>() : fvc::grad(p)
+    );
     vector drag(Zero), gradpForce(Zero);
     forAll(V, celli)
     {
         drag += props_.rhoGas*Kd[celli]*U[celli]*V[celli];
-        gradpForce -= props_.rhoGas*(1 - alphaf[celli])*gradp[celli]*V[celli];
+        gradpForce -= props_.rhoGas*(1 - alphaf[celli])
+            *(gradPForm ? g : tgradp()[celli])*V[celli];
     }
     reduce(drag, sumOp<vector>());
     reduce(gradpForce, sumOp<vector>());
     Info<< "fixedBed: force of the gas on the bed [N]: drag " << drag
-        << " pressure-gradient " << gradpForce
+        << (gradPForm ? " buoyancy " : " pressure-gradient ") << gradpForce
         << " total " << drag + gradpForce << endl;
     if (props_.fixedBedDensity > 0 && mag(g) > 0)
     {
-        // the beads' volume inside the mesh, as the void fraction counts it
-        const scalar volume = gSum(solidFraction()().field()*V);
-        // the gas force includes buoyancy (through grad p), so it is
-        // compared with the beads' full weight
-        const scalar weight = props_.fixedBedDensity*volume*mag(g);
+        // the gas force includes buoyancy, so it is compared with the
+        // beads' full weight (their volume inside the mesh, computed once)
+        const scalar weight = props_.fixedBedDensity*volumeInMesh_*mag(g);
         const scalar lift = ((drag + gradpForce) & (-g/mag(g)))/weight;
         Info<< "fixedBed: gas force (buoyancy included) / weight of the bed = " << lift
             << (lift > 1 ? " (> 1: an unrestrained bed would lift; it is"
                            " held as restrained)" : "") << endl;
+        if (lift > 1)
+        {
+            OStringStream msg;
+            msg << "the gas force on the fixed bed is " << lift
+                << " times its weight at time " << mesh_.time().timeName()
+                << ": an unrestrained bed would lift (the bed is held as"
+                << " restrained)";
+            props_.advise("bedLift", msg.str());
+        }
     }
 }

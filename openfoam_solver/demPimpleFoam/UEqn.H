@@ -1,6 +1,11 @@
-// Gas momentum, volume averaged (the alpha_f grad p form):
+// Gas momentum, volume averaged; momentumForm alphaGradP (default, the
+// study's form, Zhou et al. 2010 model A):
 //   ddt(alpha_f U) + div(alpha_f phi U) - div(alpha_f nu grad U)
 //     = -alpha_f grad p + alpha_f g - Kd (U - U_p)
+// momentumForm gradP (model B): -grad p + g - Kd (U - U_p), Kd then being
+// the model-A coefficient over alpha_f (demCoupling, fixedBed); the g
+// instead of alpha_f g is the reaction of the particles' buoyancy.
+// alphapf is alpha_f on faces (alphaGradP) or 1 (gradP).
 // Drag is semi-implicit by default: -Kd U through fvm::Sp, KdUp = sum c_p U_p
 // explicit (zero for a fixed bed). With momentumCoupling explicit the moving
 // particles' drag is all explicit, -KdDem U0 + KdUp with U0 the gas velocity
@@ -48,7 +53,7 @@ surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 surfaceScalarField phiForces
 (
     "phiForces",
-    fvc::flux(rAU*KdUpExplicit) + alphaff*rAUf*(g & mesh.Sf())
+    fvc::flux(rAU*KdUpExplicit) + alphapf*rAUf*(g & mesh.Sf())
 );
 
 if (pimple.momentumPredictor())
@@ -57,7 +62,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct(phiForces/rAUf - alphaff*fvc::snGrad(p)*mesh.magSf())
+        fvc::reconstruct(phiForces/rAUf - alphapf*fvc::snGrad(p)*mesh.magSf())
     );
 
     fvOptions.correct(U);

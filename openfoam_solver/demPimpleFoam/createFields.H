@@ -70,6 +70,20 @@ if (!coupling.fixedBedFile.empty())
     alphaBed = bed->solidFraction();
 }
 
+// Hold-up of the coupled (moving) particles: their volume per cell volume,
+// in vol % (written with particles liggghts only)
+volScalarField holdUp
+(
+    IOobject
+    (
+        "holdUp", runTime.timeName(), mesh, IOobject::NO_READ,
+        coupling.particles == "liggghts" ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(dimless, Zero),
+    zeroGradientFvPatchScalarField::typeName
+);
+
 std::unique_ptr<Foam::bedflow::demCoupling> dem;
 if (coupling.particles == "liggghts")
 {
@@ -79,6 +93,8 @@ if (coupling.particles == "liggghts")
 
 surfaceScalarField alphaff("alphaff", fvc::interpolate(alphaf));
 surfaceScalarField alphaPhi("alphaPhi", alphaff*phi);
+// what multiplies grad p and g in the gas momentum: alpha_f (alphaGradP) or 1
+surfaceScalarField alphapf("alphapf", alphaff);
 
 alphaf.oldTime();   // keep the old time level: alpha_f changes with the DEM
 #include "updateVoidFraction.H"

@@ -12,6 +12,9 @@ Description
           = -alpha_f grad p + alpha_f g - Kd (U - U_p)
         ddt(alpha_f) + div(alpha_f U) = 0
 
+    With momentumForm gradP the gas feels -grad p + g instead and the
+    particles the drag over alpha_f and buoyancy (docs/coupling.md).
+
     U is the interstitial gas velocity and p the kinematic pressure p/rho
     (times rhoGas of constant/couplingProperties for Pa). Kd = K_sl/rho_f is
     the drag coefficient of the particles in each cell. What the gas sees is
@@ -58,6 +61,7 @@ int main(int argc, char *argv[])
     {
         #include "readTimeControls.H"
         #include "CourantNo.H"
+        #include "adviseCourant.H"
         #include "setDeltaT.H"
 
         ++runTime;

@@ -1,6 +1,7 @@
 // Pressure corrector for the volume-averaged continuity equation
 //   ddt(alpha_f) + div(alpha_f phi) = 0
-// with phi = phiHbyA - alpha_f rAU snGrad(p) |Sf|.
+// with phi = phiHbyA - alphapf rAU snGrad(p) |Sf| (alphapf: alpha_f on faces
+// in the alphaGradP form, 1 in the gradP form).
 
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA
@@ -21,8 +22,8 @@ if (pimple.nCorrPISO() <= 1)
     tUEqn.clear();
 }
 
-// Pressure diffusivity alpha_f rAU on faces
-const surfaceScalarField Dp("Dp", alphaff*rAUf);
+// Pressure diffusivity alphapf rAU on faces
+const surfaceScalarField Dp("Dp", alphapf*rAUf);
 
 constrainPressure(p, U, phiHbyA, Dp);
 

@@ -6,7 +6,11 @@
     af = 1 - alphaBed.field();
     if (dem)
     {
-        af -= dem->solidFraction()().field();
+        const tmp<volScalarField::Internal> talphap(dem->solidFraction());
+        af -= talphap().field();
+        // hold-up of the coupled particles: their volume per cell volume [%]
+        holdUp.primitiveFieldRef() = 100*talphap().field();
+        holdUp.correctBoundaryConditions();
     }
     const label celli = findMin(af);
     if (celli >= 0 && af[celli] < coupling.alphaMin)
@@ -29,3 +33,11 @@
 }
 alphaff = fvc::interpolate(alphaf);
 alphaPhi = alphaff*phi;
+if (coupling.gradPForm())
+{
+    alphapf = dimensionedScalar("one", dimless, 1.0);
+}
+else
+{
+    alphapf = alphaff;
+}

@@ -32,7 +32,17 @@ check missingBedFile  's|constant/bed.csv|constant/nobed.csv|' "Cannot open the 
 check belowFloor      's/^alphaMin .*/alphaMin 0.5;/' "alpha_f = 0.4764.* below alphaMin 0.5 .* in cell"
 check badBedDensity   's|file .*|&\n        density -5;|' "density -5 .* must be > 0"
 check unknownBedKey   's|file .*|&\n        scale 2;|' "Unknown key 'scale' in .*fixedBed"
+# beads of 20 kg/m3 under gravity: the gas lifts them 1.6 times over
+c="$work/bedLiftRefused"; cp -r "$base" "$c"
+sed -i 's/^value .*/value (0 0 -9.81);/' "$c/constant/g"
+sed -i 's|file .*|&\n        density 20;|; s/^dragLaw .*/&\nadvisor { bedLift refuse; }/' "$c/constant/couplingProperties"
+if (cd "$c" && demPimpleFoam > log 2>&1); then echo "FAIL bedLiftRefused: demPimpleFoam accepted it"; fails=$((fails+1))
+elif grep -q "Advisor (bedLift): the gas force on the fixed bed is .* times its weight" "$c/log"; then echo "ok   bedLiftRefused"
+else echo "FAIL bedLiftRefused:"; tail -n 15 "$c/log"; fails=$((fails+1)); fi
 check missingKey      '/^dragLaw/d' "Entry 'dragLaw' not found in dictionary .*couplingProperties"
+check badMomentumForm 's/^dragLaw .*/&\nmomentumForm alphaGradp;/' "Unknown momentumForm alphaGradp .*Valid forms are: alphaGradP .*gradP"
+check badAdvisorAction 's/^dragLaw .*/&\nadvisor { bedLift stop; }/' "Unknown advisor action 'stop' for bedLift .*Valid actions are: refuse, warn, off"
+check unknownAdvisorKey 's/^dragLaw .*/&\nadvisor { lift warn; }/' "Unknown key 'lift' in .*advisor. Allowed keys are: responseTime, cellSize, courant, bedLift"
 # Coupled (LIGGGHTS) settings, on a short settling run
 tut="$work/settling"
 cp -r "$BEDFLOW_DIR/tutorials/validation/settling" "$tut"
@@ -40,7 +50,7 @@ cp -r "$BEDFLOW_DIR/tutorials/validation/settling" "$tut"
     && cd runs/base && blockMesh > log.blockMesh 2>&1) || exit 1
 base="$tut/runs/base"
 check dtNotMultiple   's/^deltaT .*/deltaT 2.5e-5;/' "The CFD time step 2.5e-05 s .* is not a multiple of the DEM time step 1e-05 s" system/controlDict
-check responseTime    's/^deltaT .*/deltaT 0.3;/' "The CFD step 0.3 s is .* times the fastest particle response time" system/controlDict
+check responseTime    's/^deltaT .*/deltaT 0.3;/' "Advisor (responseTime): the CFD step 0.3 s is .* times the fastest particle response time" system/controlDict
 check adjustTimeStep  's/^adjustTimeStep .*/adjustTimeStep yes;/' "adjustTimeStep yes cannot be used with particles liggghts" system/controlDict
 check missingScript   's/in.liggghts/in.missing/' "cannot read the DEM input script .*in.missing"
 check negativeSmoothing 's/^smoothingLength .*/smoothingLength -1;/' "smoothingLength -1 .* must be >= 0"
