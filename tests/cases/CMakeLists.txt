@@ -136,3 +136,10 @@ set_tests_properties(case.coupling.restart PROPERTIES LABELS "case" TIMEOUT 300)
 add_test(NAME case.coupling.explicitMomentum
          COMMAND bash -c "set -e; rm -rf ${CASE_WORK}/explicit; mkdir -p ${CASE_WORK}/explicit; cp -r ${PROJECT_SOURCE_DIR}/tutorials/validation/settling ${CASE_WORK}/explicit/tut; cd ${CASE_WORK}/explicit/tut; ./settling.py make e 0.388e-3 0.3 SchillerNaumann 0.02 divided 2 1 explicit; cd runs/e; blockMesh > log.blockMesh 2>&1; demPimpleFoam > log.demPimpleFoam 2>&1; /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py momentum log.demPimpleFoam")
 set_tests_properties(case.coupling.explicitMomentum PROPERTIES LABELS "case" TIMEOUT 300)
+
+# Numerical extremes (issue 7): refused outside the supported range (soft
+# spring, DEM step at 2x the advisor's limit, alpha_f below the floor),
+# bounded and within 10 % of Richardson-Zaki at its ends
+add_test(NAME case.coupling.extremes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extremes.sh ${CASE_WORK}/extremes)
+set_tests_properties(case.coupling.extremes PROPERTIES LABELS "case" TIMEOUT 600)
