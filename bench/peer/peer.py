@@ -9,6 +9,10 @@ references, the table. Called by bench/peer/run-bench.
   peer.py settling-bedflow <case>           mean bead velocity (settling.dat)
   peer.py settling-dpm <case>               the same from DPMFoam's writes
   peer.py dpm-displacement <case>           largest bead displacement [m]
+  peer.py goldschmidt-solvers <fvSolution>  bedflow's case with the solver
+                                            settings of DPMFoam's tutorial
+  peer.py row <csv> <scene> <code> <setup> <times> <sim_time> <error line> <note>
+                                            appends a result (median of times)
   peer.py table <results.csv> <out.md>      markdown table with time ratios
 
 Each error command prints one line "error <value %> sim <v> ref <v> [...]".
@@ -177,16 +181,63 @@ def dpm_displacement(case):
     print(f"{max(math.dist(a, b) for a, b in zip(ref, last)):.3g}")
 
 
+def goldschmidt_solvers(path):
+    """One outer corrector; p 1e-6 (relTol 0.01, 0 final); U 1e-5 (relTol
+    0.1, 0 final): the Goldschmidt tutorial's fvSolution."""
+    s = pathlib.Path(path).read_text()
+    s, n1 = re.subn(r"nOuterCorrectors\s+\d+;", "nOuterCorrectors 1;", s)
+    s, n2 = re.subn(r"(\n    p\n    \{[^}]*?tolerance\s+)[0-9.eE+-]+;", r"\g<1>1e-6;", s)
+    u = re.search(r'\n    "\(U\|UFinal\)"\n    \{[^}]*\}', s)
+    if not (n1 and n2 and u):
+        sys.exit(f"peer.py: {path}: not the fvSolution layout expected (p, \"(U|UFinal)\", PIMPLE)")
+    block = re.sub(r"tolerance\s+[0-9.eE+-]+;", "tolerance       1e-5;", u.group(0))
+    uu = re.sub(r"relTol\s+[0-9.eE+-]+;", "relTol          0.1;", block.replace('"(U|UFinal)"', "U"))
+    uf = re.sub(r"relTol\s+[0-9.eE+-]+;", "relTol          0;", block.replace('"(U|UFinal)"', "UFinal"))
+    pathlib.Path(path).write_text(s.replace(u.group(0), uu + uf))
+
+
+def median(values):
+    v = sorted(values)
+    return v[(len(v) - 1) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
+
+
+def row(csv, scene, code, setup, times, sim_time, error_line, note):
+    t = [tuple(float(x) for x in l.split()) for l in pathlib.Path(times).read_text().splitlines() if l.strip()]
+    wall, cpu = median([a for a, _ in t]), median([b for _, b in t])
+    e = error_line.split()
+    if len(e) < 7 or e[0] != "error" or e[2] != "sim" or e[4] != "ref":
+        sys.exit(f"peer.py row: cannot read the error line '{error_line}'")
+    pct, sim, ref, unit = e[1], e[3], e[5], e[6]
+    with open(csv, "a") as f:
+        f.write(",".join([scene, code, setup, f"{wall:.3f}", f"{cpu:.3f}", sim_time, sim, ref, unit, pct,
+                          note.replace(",", ";")]) + "\n")
+    print(f"  {scene:<8} {code:<8} {setup:<40} wall {wall:8.2f} s  cpu {cpu:8.2f} s  error {float(pct):+8.3f} %"
+          + (f"  (of {len(t)} runs: median)" if len(t) > 1 else ""))
+
+
 def table(csv, md):
+    """Markdown table; the time ratios are against the scene's first bedflow
+    row (the tutorial's set-up, or for settling the same drag law as
+    DPMFoam's)."""
     rows = [l.split(",") for l in pathlib.Path(csv).read_text().splitlines()[1:] if l]
-    # columns: scene,code,setup,wall_s,sim_time_s,sim,ref,unit,error_pct
-    base = {r[0]: float(r[3]) for r in rows if r[1] == "bedflow" and r[2] == "tutorial"}
-    out = ["| scene | code | setup | wall time [s] | simulated time [s] | simulated | reference | error | wall time / bedflow's |",
-           "|---|---|---|---|---|---|---|---|---|"]
+    base = {}
     for r in rows:
-        ratio = float(r[3]) / base[r[0]] if r[0] in base and r[3] not in ("", "nan") else float("nan")
-        out.append(f"| {r[0]} | {r[1]} | {r[2]} | {float(r[3]):.2f} | {r[4]} | {float(r[5]):.5g} {r[7]} | "
-                   f"{float(r[6]):.5g} {r[7]} | {float(r[8]):+.2f} % | {ratio:.2f} |")
+        if r[1] == "bedflow" and r[0] not in base:
+            base[r[0]] = (float(r[3]), float(r[4]), r[2])
+    out = ["| scene | code | setup | wall [s] | CPU [s] | simulated time [s] | simulated | reference | error "
+           "| wall / bedflow | CPU / bedflow | note |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        w, c = float(r[3]), float(r[4])
+        bw, bc, _ = base.get(r[0], (float("nan"),) * 2 + ("",))
+        err = float(r[9])
+        out.append(f"| {r[0]} | {r[1]} | {r[2]} | {w:.2f} | {c:.2f} | {r[5]} | "
+                   + (f"{float(r[6]):.5g} {r[8]} | {float(r[7]):.5g} {r[8]} | {err:+.2f} % | " if err == err
+                      else f"not run | {float(r[7]) if r[7] != 'nan' else richardson_zaki()[0]:.5g} {r[8]} | not run | ")
+                   + f"{w / bw:.2f} | {c / bc:.2f} | {r[10]} |")
+    out.append("")
+    out.append("Ratios: this row's time over the scene's first bedflow row ("
+               + "; ".join(f"{k}: {v[2]}" for k, v in base.items()) + "). Above 1: slower than bedflow.")
     pathlib.Path(md).write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
@@ -195,4 +246,5 @@ if __name__ == "__main__":
     cmd, args = sys.argv[1], sys.argv[2:]
     {"ergun-bed": ergun_bed, "settling-beads": settling_beads, "ergun": ergun,
      "settling-bedflow": settling_bedflow, "settling-dpm": settling_dpm,
-     "dpm-displacement": dpm_displacement, "table": table}[cmd](*args)
+     "dpm-displacement": dpm_displacement, "goldschmidt-solvers": goldschmidt_solvers,
+     "row": row, "table": table}[cmd](*args)
