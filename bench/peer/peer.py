@@ -9,6 +9,8 @@ references, the table. Called by bench/peer/run-bench.
   peer.py settling-bedflow <case>           mean bead velocity (settling.dat)
   peer.py settling-dpm <case>               the same from DPMFoam's writes
   peer.py dpm-displacement <case>           largest bead displacement [m]
+  peer.py bedflow-script <in.liggghts> [noContacts]
+                                            the tutorial's DEM script on these beads
   peer.py goldschmidt-solvers <fvSolution>  bedflow's case with the solver
                                             settings of DPMFoam's tutorial
   peer.py row <csv> <scene> <code> <setup> <times> <sim_time> <error line> <note>
@@ -99,6 +101,26 @@ def richardson_zaki():
     return v * eps ** n, v, n, eps
 
 
+def uniform_balance(reynolds_factor):
+    """Lab-frame bead velocity of a uniform suspension in a closed box under
+    the Gidaspow/Wen-Yu law, 0.75 C_D(f Re) rho_f u^2 / d alpha_f^-2.65 =
+    g (rho_p - rho_f), v = alpha_f u (both forms of the equations give this
+    balance). f = 1: bedflow's WenYu (C_D of the interstitial Re); f =
+    alpha_f: OpenFOAM's WenYu/ErgunWenYu and Gidaspow (1994), C_D(alpha_f Re)."""
+    s = SETTLING
+    a = 1 - s["phi"]
+    f = a if reynolds_factor == "alpha" else 1.0
+    u = 0.02
+    for _ in range(300):
+        re = f * s["rho_f"] * u * s["d"] / s["mu"]
+        cd = 24 / re * (1 + 0.15 * re ** 0.687)
+        u = math.sqrt(s["g"] * (s["rho_p"] - s["rho_f"]) * s["d"] / (0.75 * cd * s["rho_f"]) * a ** 2.65)
+    return a * u
+
+
+MODELS = {"bedflow-Gidaspow": "one", "DPMFoam-ErgunWenYu": "alpha"}
+
+
 def report(sim, ref, extra=""):
     print(f"error {100 * (sim - ref) / ref:+.3f} sim {sim:.6g} ref {ref:.6g} {extra}".rstrip())
 
@@ -123,11 +145,18 @@ def mean_window(samples):
     return sum(w) / len(w), len(w)
 
 
-def settling_bedflow(case):
+def model_extra(sim, law):
+    if law not in MODELS:
+        return ""
+    m = uniform_balance(MODELS[law])
+    return f" model {m:.6g} model_error {100 * (sim - m) / m:+.3f}"
+
+
+def settling_bedflow(case, law=""):
     rows = [l.split() for l in (pathlib.Path(case) / "settling.dat").read_text().splitlines()
             if l and l[0].isdigit()]
     v, n = mean_window([(float(r[0]), -float(r[1])) for r in rows])
-    report(v, richardson_zaki()[0], f"m/s samples {n}")
+    report(v, richardson_zaki()[0], f"m/s samples {n}" + model_extra(v, law))
 
 
 def read_lagrangian(path, width):
@@ -166,9 +195,9 @@ def settling_dpm_samples(case):
     return samples
 
 
-def settling_dpm(case):
+def settling_dpm(case, law="DPMFoam-ErgunWenYu"):
     v, n = mean_window(settling_dpm_samples(case))
-    report(v, richardson_zaki()[0], f"m/s samples {n}")
+    report(v, richardson_zaki()[0], f"m/s samples {n}" + model_extra(v, law))
 
 
 def dpm_displacement(case):
@@ -179,6 +208,23 @@ def dpm_displacement(case):
                  for k in range(10, 30) for j in range(10) for i in range(10)]
     ref = ergun_pts if len(ergun_pts) == len(last) else first
     print(f"{max(math.dist(a, b) for a, b in zip(ref, last)):.3g}")
+
+
+def bedflow_script(path, variant=""):
+    """The tutorial's in.liggghts with the bench's beads (beads.liggghts)
+    instead of its lattice; variant noContacts: no bead-bead contacts."""
+    s = pathlib.Path(path).read_text()
+    t = re.sub(r"^lattice .*\n(region\s+suspension .*\n)?create_atoms\s+1 region suspension\n",
+               "include         beads.liggghts\n", s, flags=re.M)
+    if t == s:
+        sys.exit(f"peer.py: {path}: the tutorial's lattice lines changed")
+    if variant == "noContacts":
+        t, n = re.subn(r"^pair_style .*\npair_coeff .*\n", "pair_style      none\n", t, flags=re.M)
+        # LIGGGHTS sorts atoms with the pair cut-off: none without a pair style
+        t, m = re.subn(r"^atom_modify\s+map array\s*$", "atom_modify     map array sort 0 0", t, flags=re.M)
+        if not (n and m):
+            sys.exit(f"peer.py: {path}: the tutorial's pair_style/atom_modify lines changed")
+    pathlib.Path(path).write_text(t)
 
 
 def goldschmidt_solvers(path):
@@ -208,9 +254,10 @@ def row(csv, scene, code, setup, times, sim_time, error_line, note):
     if len(e) < 7 or e[0] != "error" or e[2] != "sim" or e[4] != "ref":
         sys.exit(f"peer.py row: cannot read the error line '{error_line}'")
     pct, sim, ref, unit = e[1], e[3], e[5], e[6]
+    kv = dict(zip(e[7::2], e[8::2]))
     with open(csv, "a") as f:
-        f.write(",".join([scene, code, setup, f"{wall:.3f}", f"{cpu:.3f}", sim_time, sim, ref, unit, pct,
-                          note.replace(",", ";")]) + "\n")
+        f.write(",".join([scene, code, setup.replace(",", ";"), f"{wall:.3f}", f"{cpu:.3f}", sim_time, sim, ref, unit, pct,
+                          kv.get("model", ""), kv.get("model_error", ""), note.replace(",", ";")]) + "\n")
     print(f"  {scene:<8} {code:<8} {setup:<40} wall {wall:8.2f} s  cpu {cpu:8.2f} s  error {float(pct):+8.3f} %"
           + (f"  (of {len(t)} runs: median)" if len(t) > 1 else ""))
 
@@ -225,8 +272,8 @@ def table(csv, md):
         if r[1] == "bedflow" and r[0] not in base:
             base[r[0]] = (float(r[3]), float(r[4]), r[2])
     out = ["| scene | code | setup | wall [s] | CPU [s] | simulated time [s] | simulated | reference | error "
-           "| wall / bedflow | CPU / bedflow | note |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| wall / bedflow | CPU / bedflow | error vs own drag law | note |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         w, c = float(r[3]), float(r[4])
         bw, bc, _ = base.get(r[0], (float("nan"),) * 2 + ("",))
@@ -234,10 +281,13 @@ def table(csv, md):
         out.append(f"| {r[0]} | {r[1]} | {r[2]} | {w:.2f} | {c:.2f} | {r[5]} | "
                    + (f"{float(r[6]):.5g} {r[8]} | {float(r[7]):.5g} {r[8]} | {err:+.2f} % | " if err == err
                       else f"not run | {float(r[7]) if r[7] != 'nan' else richardson_zaki()[0]:.5g} {r[8]} | not run | ")
-                   + f"{w / bw:.2f} | {c / bc:.2f} | {r[10]} |")
+                   + f"{w / bw:.2f} | {c / bc:.2f} | "
+                   + (f"{float(r[11]):+.2f} % (of {float(r[10]):.5g})" if r[11] else "") + f" | {r[12]} |")
     out.append("")
     out.append("Ratios: this row's time over the scene's first bedflow row ("
-               + "; ".join(f"{k}: {v[2]}" for k, v in base.items()) + "). Above 1: slower than bedflow.")
+               + "; ".join(f"{k}: {v[2]}" for k, v in base.items()) + "). Above 1: slower than bedflow. "
+               "Error vs own drag law: against the uniform-suspension balance of the drag law the code "
+               "implements (bench/peer/peer.py uniform_balance), which separates the numerics from the law.")
     pathlib.Path(md).write_text("\n".join(out) + "\n")
     print("\n".join(out))
 
@@ -247,4 +297,5 @@ if __name__ == "__main__":
     {"ergun-bed": ergun_bed, "settling-beads": settling_beads, "ergun": ergun,
      "settling-bedflow": settling_bedflow, "settling-dpm": settling_dpm,
      "dpm-displacement": dpm_displacement, "goldschmidt-solvers": goldschmidt_solvers,
+     "bedflow-script": bedflow_script,
      "row": row, "table": table}[cmd](*args)

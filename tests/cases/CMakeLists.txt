@@ -143,3 +143,9 @@ set_tests_properties(case.coupling.explicitMomentum PROPERTIES LABELS "case" TIM
 add_test(NAME case.coupling.extremes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/extremes.sh ${CASE_WORK}/extremes)
 set_tests_properties(case.coupling.extremes PROPERTIES LABELS "case" TIMEOUT 600)
+
+# bench/peer: the DPMFoam side's Richardson-Zaki error parse, on a synthetic
+# case (sampling window, region and file layout; refuses bad input)
+add_test(NAME case.bench.peerParse
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/peer_parse.py ${CASE_WORK}/peerParse)
+set_tests_properties(case.bench.peerParse PROPERTIES LABELS "case" TIMEOUT 60)
