@@ -256,7 +256,7 @@ def row(csv, scene, code, setup, times, sim_time, error_line, note):
     pct, sim, ref, unit = e[1], e[3], e[5], e[6]
     kv = dict(zip(e[7::2], e[8::2]))
     with open(csv, "a") as f:
-        f.write(",".join([scene, code, setup.replace(",", ";"), f"{wall:.3f}", f"{cpu:.3f}", sim_time, sim, ref, unit, pct,
+        f.write(",".join([scene, code, setup.replace(",", ";"), f"{wall:.3f}", f"{cpu:.3f}", f"{float(sim_time):.6g}", sim, ref, unit, pct,
                           kv.get("model", ""), kv.get("model_error", ""), note.replace(",", ";")]) + "\n")
     print(f"  {scene:<8} {code:<8} {setup:<40} wall {wall:8.2f} s  cpu {cpu:8.2f} s  error {float(pct):+8.3f} %"
           + (f"  (of {len(t)} runs: median)" if len(t) > 1 else ""))
@@ -279,7 +279,7 @@ def table(csv, md):
         bw, bc, _ = base.get(r[0], (float("nan"),) * 2 + ("",))
         err = float(r[9])
         out.append(f"| {r[0]} | {r[1]} | {r[2]} | {w:.2f} | {c:.2f} | {r[5]} | "
-                   + (f"{float(r[6]):.5g} {r[8]} | {float(r[7]):.5g} {r[8]} | {err:+.2f} % | " if err == err
+                   + (f"{float(r[6]):.5g} {r[8]} | {float(r[7]):.5g} {r[8]} | {err:+.3f} % | " if err == err
                       else f"not run | {float(r[7]) if r[7] != 'nan' else richardson_zaki()[0]:.5g} {r[8]} | not run | ")
                    + f"{w / bw:.2f} | {c / bc:.2f} | "
                    + (f"{float(r[11]):+.2f} % (of {float(r[10]):.5g})" if r[11] else "") + f" | {r[12]} |")
@@ -288,8 +288,32 @@ def table(csv, md):
                + "; ".join(f"{k}: {v[2]}" for k, v in base.items()) + "). Above 1: slower than bedflow. "
                "Error vs own drag law: against the uniform-suspension balance of the drag law the code "
                "implements (bench/peer/peer.py uniform_balance), which separates the numerics from the law.")
+    out += [""] + equal_error(rows)
     pathlib.Path(md).write_text("\n".join(out) + "\n")
     print("\n".join(out))
+
+
+def equal_error(rows):
+    """Per scene: each code's cheapest run (CPU time) among those within the
+    error level both codes reach, E = the larger of the two codes' smallest
+    |error| (plus 0.01 percentage points for rounding), and the ratio."""
+    out = ["| scene | error level E | bedflow: cheapest run within E | DPMFoam: cheapest run within E "
+           "| DPMFoam CPU / bedflow CPU | goal (bedflow >= 3x faster) |",
+           "|---|---|---|---|---|---|"]
+    for scene in dict.fromkeys(r[0] for r in rows):
+        runs = {c: [r for r in rows if r[0] == scene and r[1] == c and float(r[9]) == float(r[9])]
+                for c in ("bedflow", "DPMFoam")}
+        if not all(runs.values()):
+            continue
+        level = max(min(abs(float(r[9])) for r in v) for v in runs.values()) + 0.01
+        best = {c: min((r for r in v if abs(float(r[9])) <= level), key=lambda r: float(r[4]))
+                for c, v in runs.items()}
+        b, d = best["bedflow"], best["DPMFoam"]
+        ratio = float(d[4]) / float(b[4])
+        out.append(f"| {scene} | {level:.2f} % | {b[2]}: {float(b[4]):.2f} s, {float(b[9]):+.3f} % "
+                   f"| {d[2]}: {float(d[4]):.2f} s, {float(d[9]):+.3f} % | {ratio:.2f} "
+                   f"| {'met' if ratio >= 3 else 'not met'} |")
+    return out
 
 
 if __name__ == "__main__":
