@@ -15,6 +15,7 @@ references, the table. Called by bench/peer/run-bench.
                                             settings of DPMFoam's tutorial
   peer.py row <csv> <scene> <code> <setup> <times> <sim_time> <error line> <note>
                                             appends a result (median of times)
+  peer.py dpm-project <log> <steps> <times> projects a short DPMFoam run
   peer.py table <results.csv> <out.md>      markdown table with time ratios
 
 Each error command prints one line "error <value %> sim <v> ref <v> [...]".
@@ -262,6 +263,25 @@ def row(csv, scene, code, setup, times, sim_time, error_line, note):
           + (f"  (of {len(t)} runs: median)" if len(t) > 1 else ""))
 
 
+def dpm_project(log, n_total, times):
+    """Projects a DPMFoam run measured over its first steps to n_total steps:
+    the first step (which builds the collision interaction lists) as
+    measured, then the later steps' mean CPU time per step (ExecutionTime
+    differences). Wall time scaled by the run's wall/CPU ratio. Rewrites
+    <times> as one "wall cpu" line; prints steps and sub-cycles."""
+    text = pathlib.Path(log).read_text()
+    et = [float(x) for x in re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", text)]
+    sub = [int(x) for x in re.findall(r"(\d+) move-collide subCycles", text)]
+    if len(et) < 2:
+        sys.exit(f"peer.py dpm-project: {log} has {len(et)} steps; need 2 or more")
+    per_step = (et[-1] - et[0]) / (len(et) - 1)
+    cpu = et[0] + (int(n_total) - 1) * per_step
+    w, c = (float(x) for x in pathlib.Path(times).read_text().split()[:2])
+    pathlib.Path(times).write_text(f"{cpu * w / c:.1f} {cpu:.1f}\n")
+    print(f"{len(et)} steps measured ({w:.1f} s wall, {c:.1f} s CPU; first step {et[0]:.1f} s CPU, "
+          f"then {per_step:.1f} s CPU per step; collision sub-cycles per step {'/'.join(map(str, sub))})")
+
+
 def table(csv, md):
     """Markdown table; the time ratios are against the scene's first bedflow
     row (the tutorial's set-up, or for settling the same drag law as
@@ -321,5 +341,5 @@ if __name__ == "__main__":
     {"ergun-bed": ergun_bed, "settling-beads": settling_beads, "ergun": ergun,
      "settling-bedflow": settling_bedflow, "settling-dpm": settling_dpm,
      "dpm-displacement": dpm_displacement, "goldschmidt-solvers": goldschmidt_solvers,
-     "bedflow-script": bedflow_script,
+     "bedflow-script": bedflow_script, "dpm-project": dpm_project,
      "row": row, "table": table}[cmd](*args)
