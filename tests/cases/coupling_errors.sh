@@ -32,7 +32,7 @@ check missingBedFile  's|constant/bed.csv|constant/nobed.csv|' "Cannot open the 
 check belowFloor      's/^alphaMin .*/alphaMin 0.5;/' "alpha_f = 0.4764.* below alphaMin 0.5 .* in cell"
 check badBedDensity   's|file .*|&\n        density -5;|' "density -5 .* must be > 0"
 check unknownBedKey   's|file .*|&\n        scale 2;|' "Unknown key 'scale' in .*fixedBed"
-# beads of 20 kg/m3 under gravity: the gas lifts them 1.6 times over
+# beads of 20 kg/m3 under gravity: the gas force is many times their weight
 c="$work/bedLiftRefused"; cp -r "$base" "$c"
 sed -i 's/^value .*/value (0 0 -9.81);/' "$c/constant/g"
 sed -i 's|file .*|&\n        density 20;|; s/^dragLaw .*/&\nadvisor { bedLift refuse; }/' "$c/constant/couplingProperties"

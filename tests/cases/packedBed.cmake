@@ -1,10 +1,31 @@
 # Packed-bed tutorials (issue 6), included from tests/cases/CMakeLists.txt.
-# case2 in smoke mode: pour of a thin model-B bed, a few coupled CFD steps;
-# checks the fines' exact mass balance, the CSV headers and the injection
-# count (tests/cases/packedbed.sh). About 15 s on one core.
+# Every case in smoke mode: pour of a thin bed, a few coupled CFD steps;
+# checks the fines' exact mass balance, the CSV headers, the plots, the
+# holdUp fields and the injection count (tests/cases/packedbed.sh). From
+# 30 s (model B) to a few minutes (case 1: model A's 2.6 mm alumina).
 if(NOT DEFINED CASE_WORK)
     set(CASE_WORK "${PROJECT_BINARY_DIR}/case-tests")
 endif()
-add_test(NAME case.packedBed.case2.smoke
-         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh ${CASE_WORK}/packedBed/case2-smoke)
-set_tests_properties(case.packedBed.case2.smoke PROPERTIES LABELS "case" TIMEOUT 300)
+foreach(c case1 case2 case3 case4 case5)
+    add_test(NAME case.packedBed.${c}.smoke
+             COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh ${c} ${CASE_WORK}/packedBed/${c}-smoke)
+    set_tests_properties(case.packedBed.${c}.smoke PROPERTIES LABELS "case" TIMEOUT 900
+                         FIXTURES_SETUP packedBed_${c}_smoke)
+endforeach()
+
+# ParaView (pvpython under Xvfb) on the finished case-2 smoke run: reads
+# holdUp, checks it against fines.csv, saves a PNG; skipped (77) when
+# ParaView is not installed (./Alltest --no-paraview)
+add_test(NAME case.paraview.packedBed
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/../paraview/paraview.sh
+                 ${CASE_WORK}/packedBed/case2-smoke ${CASE_WORK}/packedBed/case2-smoke/paraview.png)
+set_tests_properties(case.paraview.packedBed PROPERTIES LABELS "case;paraview" TIMEOUT 300
+                     SKIP_RETURN_CODE 77 FIXTURES_REQUIRED packedBed_case2_smoke)
+
+# The blockage detector on simulations of one scene at d_p/D_p = 0.2 (must
+# block) and 0.06 (must pass): tutorials/packedBed/blockage checks both
+# verdicts itself. About 2 minutes.
+add_test(NAME case.packedBed.blockageDetector
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/tutorial.sh
+                 tutorials/packedBed/blockage ${CASE_WORK}/packedBed/blockage)
+set_tests_properties(case.packedBed.blockageDetector PROPERTIES LABELS "case" TIMEOUT 900)

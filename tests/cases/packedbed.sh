@@ -1,7 +1,7 @@
 #!/bin/bash
-# Case test of tutorials/packedBed/case2 in smoke mode (a thin bed poured by
+# Case test of a packed-bed tutorial in smoke mode (a thin bed poured by
 # LIGGGHTS, a few coupled CFD steps), in a scratch copy:
-#   packedbed.sh <scratch folder> [Allrun args, e.g. -np 2]
+#   packedbed.sh <case: case1 ... case5> <scratch folder> [Allrun args, e.g. -np 2]
 # Checks (each can fail; the run's own outputs are the data):
 #   - the tutorial's own check: CSV headers, no empty or NaN rows, and the
 #     fines' mass balance injected = inBed + escaped + present, exact in
@@ -11,14 +11,23 @@
 #     last row (bedflow/inject delivers whole particles, deterministically)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-dst="$1"; shift
-bash "$here/tutorial.sh" tutorials/packedBed/case2 "$dst" --smoke "$@"
+case="$1"; dst="$2"; shift 2
+bash "$here/tutorial.sh" "tutorials/packedBed/$case" "$dst" --smoke "$@"
 cd "$dst"
 /usr/bin/python3 "$here/../../tutorials/packedBed/packedbed.py" check
+for f in postProcessing/holdUp.png postProcessing/pressureDrop.png; do
+    [ -s "$f" ] || { echo "FAIL: no plot $f"; exit 1; }
+done
+last=$(ls -d [0-9]* | sort -g | tail -1)
+for f in holdUp holdUpMean voidFraction p U; do
+    [ -f "$last/$f" ] || { echo "FAIL: no field $f in the last time folder $last"; exit 1; }
+done
 /usr/bin/python3 - <<'PY'
 import csv, math, pathlib, sys
-g = {w[1]: float(w[3]) for w in (l.split() for l in pathlib.Path("geometry.in").read_text().splitlines())
-     if len(w) == 4 and w[2] == "equal"}
+g = {}
+for name in ("bed.in", "geometry.in"):
+    g.update({w[1]: float(w[3]) for w in (l.split() for l in pathlib.Path(name).read_text().splitlines())
+              if len(w) == 4 and w[0] == "variable" and w[2] == "equal"})
 rows = list(csv.DictReader(open("postProcessing/fines.csv")))
 t, injected = float(rows[-1]["time"]), int(rows[-1]["injected"])
 expected = math.floor(g["fineRate"] * min(t, g["injectStop"]) + 1e-9)

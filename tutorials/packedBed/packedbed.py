@@ -6,11 +6,14 @@
                                      (LIGGGHTS variables), system/runParameters
                                      (times and taps for controlDict) and
                                      setup.env; prints what differs from the study
+  packedbed.py walls                 walls.stl, the DEM walls: the mesh's walls patch,
+                                     its coplanar faces merged
   packedbed.py bed                   constant/bed.csv and bed.data (LIGGGHTS
                                      read_data) from bed.dump; porosity
                                      report constant/porosity.csv
   packedbed.py results               postProcessing/holdUp.csv, fines.csv,
                                      pressureDrop.csv from the raw outputs
+  packedbed.py plots                 postProcessing/holdUp.png, pressureDrop.png (gnuplot)
   packedbed.py check                 mass balance and CSV headers (exit 1 if wrong)
   packedbed.py fractions CASEDIR...  share of the injected fines held in area 2
                                      and carried above it, per case
@@ -41,9 +44,17 @@ D_DIFFUSER, D_EXTRA, RHO_STEEL = 0.012, 0.008, 7850.0
 
 CASES = {
     # case: model, alumina D and density, fines d and density, u_f [m/s],
-    #       fines after 30 s (text), K_n (deck) [N/m]
+    #       fines after 30 s (text), K_n (deck) [N/m]; the spec's table
+    "case1": dict(model="A", D=0.00260, rhoD=1500.0, d=0.000388, rhod=1369.0,
+                  uf=0.88, count30=48630, Kdeck=4000.0),
     "case2": dict(model="B", D=0.00448, rhoD=1106.0, d=0.000596, rhod=1369.0,
                   uf=0.88, count30=14430, Kdeck=4000.0),
+    "case3": dict(model="B", D=0.00368, rhoD=1732.0, d=0.000596, rhod=1369.0,
+                  uf=0.88, count30=14430, Kdeck=2000.0),
+    "case4": dict(model="B", D=0.00448, rhoD=1106.0, d=0.000596, rhod=1369.0,
+                  uf=1.06, count30=14430, Kdeck=4000.0),
+    "case5": dict(model="B", D=0.00448, rhoD=1106.0, d=0.000596, rhod=1369.0,
+                  uf=1.24, count30=14430, Kdeck=4000.0),
 }
 
 # ---- what the quick and smoke modes change ----------------------------------
@@ -52,20 +63,23 @@ CASES = {
 # the areas 3-5 and the taps above 0.197 are scaled into what is left.
 MODES = {
     # bed top, freeboard above it, fines count-rate factor, injection time,
-    # end time, CFD deltaT, DEM dt, fines K, cells across the O-grid's
-    # inner square / radial / per 0.1 m of height
+    # end time, CFD deltaT, cells across the O-grid's inner square / radial /
+    # per 0.1 m of height (the fines' K and DEM step: fines_contact)
     "quick": dict(bedTop=0.247, free=0.02, nBox=10, rateFactor=10.0, inject=0.25, end=0.4,
-                  cfdDt=2e-4, demDt=1e-6, Kf=1600.0, nIn=6, nR=3, nPer=12,
+                  cfdDt=2e-4, nIn=6, nR=3, nPer=12,
                   write=0.1),
     "smoke": dict(bedTop=0.090, free=0.01, nBox=8, rateFactor=10.0, inject=0.003, end=0.003,
-                  cfdDt=2e-4, demDt=1e-6, Kf=1600.0, nIn=4, nR=2, nPer=10,
+                  cfdDt=2e-4, nIn=4, nR=2, nPer=10,
                   write=0.003),
 }
+# model A's alumina (2.6 mm) is ten times as many beads per volume as
+# model B's: its smoke bed is thinner (the pour's cost)
+SMOKE_TOP_MODEL_A = 0.060
 
 
-def mode_geometry(mode):
+def mode_geometry(mode, model="B"):
     m = MODES[mode]
-    top = m["bedTop"]
+    top = SMOKE_TOP_MODEL_A if (mode == "smoke" and model == "A") else m["bedTop"]
     if top >= Z_COL_TOP - 1e-9:
         areas, taps = AREAS[:], TAPS[:]
     else:
@@ -93,6 +107,49 @@ def area_volume(z0, z1):
     if z1 > Z_CONE:
         v += math.pi * R_COL ** 2 * (z1 - max(z0, Z_CONE))
     return v
+
+
+def feed_region(mode, belowAlumina):
+    """Where the fines enter (in.liggghts: region feed): with the gas at the
+    0.040 inlet (the study; smoke), or, in the quick mode, just below the
+    alumina (the top 10 mm of the bed under it, z up to 2 mm below its top,
+    0.0075 inside the wall: the stair-stepped mesh covers that for sure),
+    at rest: the quick mode's 0.4 s
+    would otherwise end before the fines reach the alumina (they cross the
+    diffuser and the extra bed at about 0.2 m/s)."""
+    if mode == "quick":
+        return {"feedR": radius_at(belowAlumina - 0.010) - 0.0075, "feedZ0": belowAlumina - 0.010,
+                "feedZ1": belowAlumina - 0.002, "feedV": 0.0}
+    return {"feedR": R_IN - 0.001, "feedZ0": 0.0005, "feedZ1": 0.004, "feedV": 2.5}
+
+
+IMPACT = 3.0   # the advisor's impact speed of the fines [m/s]: their terminal speed, rounded up
+
+
+def fines_contact(c, cfdDt, v=IMPACT, overlap=0.05, steps=21, e=0.5):
+    """The fines' spring K [N/m] and DEM step [s]: the K that gives a peak
+    overlap of 5 % of d at the impact speed against a fixed partner (reduced
+    mass m), rounded up to two significant digits; the step resolves the
+    fine-fine contact (m/2) in at least 21 steps and divides the CFD step
+    into a multiple of 20 DEM steps."""
+    m = fine_mass(c)
+    K = m * v * v / (overlap * c["d"]) ** 2
+    scale = 10 ** math.floor(math.log10(K) - 1)
+    K = math.ceil(K / scale) * scale
+    tc = math.pi * math.sqrt(m / 2 / K) * math.sqrt(1 + (math.log(e) / math.pi) ** 2)
+    n = 20 * math.ceil(cfdDt / (tc / steps) / 20 - 1e-9)
+    return float(K), cfdDt / n
+
+
+def alumina_pour_step(c, K=4000.0, e=0.5, steps=21):
+    """DEM step of the alumina pour (in.pour stage 3): the alumina-alumina
+    contact (voigt, K, e; reduced mass m/2) resolved in `steps` steps, at
+    most 1.2e-5 s; two significant digits, rounded down."""
+    mstar = sphere_mass(c["D"], c["rhoD"]) / 2
+    tc = math.pi * math.sqrt(mstar / K) * math.sqrt(1 + (math.log(e) / math.pi) ** 2)
+    dt = min(1.2e-5, tc / steps)
+    scale = 10 ** math.floor(math.log10(dt) - 1)
+    return math.floor(dt / scale) * scale
 
 
 def fine_mass(c):
@@ -246,8 +303,12 @@ actions
 
 
 def setup(case, mode, mesh="box"):
-    c, m = CASES[case], MODES[mode]
-    top, areas, taps = mode_geometry(mode)
+    if case not in CASES or mode not in MODES:
+        sys.exit(f"packedbed.py setup: unknown case '{case}' or mode '{mode}'. "
+                 f"Cases: {', '.join(CASES)}; modes: {', '.join(MODES)}")
+    c, m = CASES[case], dict(MODES[mode])
+    m["Kf"], m["demDt"] = fines_contact(c, m["cfdDt"])
+    top, areas, taps = mode_geometry(mode, c["model"])
     zTop = top + m["free"]
     bm, dxMesh, nzMesh = box_mesh(zTop, m["nBox"])
     if mesh == "ogrid":
@@ -259,7 +320,7 @@ def setup(case, mode, mesh="box"):
     (here / "system" / "blockMeshDict").write_text(bm)
     (here / "system" / "topoSetDict").write_text(topo_set(zTop, dxMesh))
     extraTop = min(Z_EXTRA_TOP, top) if c["model"] == "B" else Z_CONE
-    if mode == "smoke":
+    if mode == "smoke" and c["model"] == "B":
         extraTop = 0.080
     flow = c["uf"] * math.pi * R_COL ** 2               # volumetric flow [m3/s]
     rate = c["count30"] / 30.0 * m["rateFactor"]        # fines per second
@@ -268,31 +329,42 @@ def setup(case, mode, mesh="box"):
     v = {
         "zCone": Z_CONE, "zExtra": extraTop, "zBed": top, "zTop": zTop, "rIn": R_IN, "rCol": R_COL,
         "dDiff": D_DIFFUSER, "dExtra": D_EXTRA, "rhoSteel": RHO_STEEL, "dAlu": c["D"], "rhoAlu": c["rhoD"],
-        "dFine": c["d"], "rhoFine": c["rhod"], "Kf": m["Kf"], "demDt": m["demDt"],
+        "dFine": c["d"], "rhoFine": c["rhod"], "Kf": m["Kf"], "demDt": f"{m['demDt']:.12g}",
         "fineRate": rate, "injectStop": m["inject"],
         "nDiff": math.ceil(1.3 * 0.55 * area_volume(0, Z_CONE) / (math.pi / 6 * D_DIFFUSER ** 3)),
         "nExtra": math.ceil(1.15 * 0.6 * area_volume(Z_CONE, extraTop) / (math.pi / 6 * D_EXTRA ** 3)),
         "nAlu": math.ceil(1.15 * 0.6 * area_volume(extraTop, top) / (math.pi / 6 * c["D"] ** 3)),
+        "dtAlu": alumina_pour_step(c),
         "every": max(1, round(m["write"] / m["demDt"] / 50)),
-        "impact": 3.0, "dxMesh": dxMesh,
+        "impact": IMPACT, "dxMesh": dxMesh,
+        **feed_region(mode, extraTop),
         "gasRho": RHO_GAS, "gasMu": MU_GAS,
     }
     v["areas"] = " ".join(f"{z:.6g}" for z in areas)
-    dem = ["# LIGGGHTS variables of this case and mode (written by ../packedbed.py setup)"]
-    dem += [f"variable        {k} equal {v[k]}" for k in v if k != "areas"]
+    # bed.in: what shapes the poured bed (its stamp decides whether a cached
+    # pour is reused); geometry.in: the rest, for the coupled run
+    bedKeys = ["zCone", "zExtra", "zBed", "zTop", "rIn", "rCol", "dDiff", "dExtra", "rhoSteel",
+               "dAlu", "rhoAlu", "Kf", "nDiff", "nExtra", "nAlu", "dxMesh", "dtAlu"]
+    bedIn = ["# LIGGGHTS variables that shape the poured bed (written by ../packedbed.py setup)"]
+    bedIn += [f"variable        {k} equal {v[k]}" for k in bedKeys]
+    (here / "bed.in").write_text("\n".join(bedIn) + "\n")
+    dem = ["# LIGGGHTS variables of this case and mode (written by ../packedbed.py setup)",
+           "include         bed.in"]
+    dem += [f"variable        {k} equal {v[k]}" for k in v if k not in bedKeys and k != "areas"]
     dem.append(f'variable        areas string "{v["areas"]}"')
     (here / "geometry.in").write_text("\n".join(dem) + "\n")
     sample = max(1, round(0.002 / m["cfdDt"])) if mode != "smoke" else 1
     of = ["// Numbers of this case and mode (written by ../packedbed.py setup), read by controlDict",
           f"endTime         {m['end']};", f"deltaT          {m['cfdDt']};   // {round(m['cfdDt'] / m['demDt'])} DEM steps",
           f"writeInterval   {m['write']};", f"sampleEvery     {sample};   // CFD steps between pressure samples",
-          f"rWallProbe      {R_COL - 0.75 * dx:.6g};   // in the wall's cell layer [m]"]
+          f"rWallProbe      {R_COL - 0.75 * dx:.6g};   // in the wall's cell layer [m]",
+          f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
     (here / "constant" / "smoothing").write_text(
         "// one core cell of the O-grid [m] (written by ../packedbed.py setup)\n"
         f"smoothingLength {dx:.4g};\n")
-    env = {"AREAS": v["areas"], "TAPS": " ".join(f"{z:.6g}" for z in taps)}
+    env = {"CASE": case, "MODE": mode, "AREAS": v["areas"], "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
     print(f"=== {case} ({mode} mode): what differs from the study (spec section 2) ===")
     if mode != "full":
@@ -302,6 +374,9 @@ def setup(case, mode, mesh="box"):
               f"taps {' '.join(f'{z:.4g}' for z in taps)}")
         if mode == "smoke":
             print(f"  smoke: extra bed only up to z = {extraTop} and a thin alumina layer; a few CFD steps")
+    if mode == "quick":
+        print(f"- fines released just below the alumina (z {v['feedZ0']:.4g}-{v['feedZ1']:.4g}, at rest), not with"
+              f" the gas at the inlet: they would need about 1 s to cross the bed below it")
     print(f"- fines: {c['count30'] / 30:.1f} /s in the study, here x{m['rateFactor']:g} = {rate:.1f} /s "
           f"for {m['inject']} s ({rate * m['inject']:.0f} fines, i.e. the study's first "
           f"{rate * m['inject'] / (c['count30'] / 30):.2f} s of injection delivered faster);")
@@ -315,6 +390,110 @@ def setup(case, mode, mesh="box"):
     print("  Not the O-grid this case should have: demPimpleFoam diverges on non-orthogonal meshes (docs/packed-bed.md)")
     print(f"- bed beads poured with stiffer springs (12 mm: 8e4, 8 mm: 5e4, alumina 4000 N/m) so the heavy steel")
     print(f"  beads overlap < 5 %; the bed is then frozen. Gas: {flow:.4g} m3/s (u_f {c['uf']} m/s)")
+
+
+def read_env(folder):
+    """setup.env: KEY="value" lines."""
+    lines = (folder / "setup.env").read_text().splitlines()
+    return {k: v.strip('"') for k, v in (l.split("=", 1) for l in lines if "=" in l)}
+
+
+def dem_variables(folder):
+    """The equal-style LIGGGHTS variables of bed.in and geometry.in."""
+    g = {}
+    for name in ("bed.in", "geometry.in"):
+        for w in (l.split() for l in (folder / name).read_text().splitlines()):
+            if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
+                g[w[1]] = float(w[3])
+    return g
+
+
+# ---- DEM walls ---------------------------------------------------------------------
+def read_foam_list(path):
+    """The entries of an ascii OpenFOAM list file (points, faces): strings."""
+    text = path.read_text()
+    body = text[text.index("// * *"):]
+    start = body.index("(", body.index("\n", body.index("\n") + 1))
+    lines = body[start + 1:].splitlines()
+    out = []
+    for l in lines:
+        l = l.strip()
+        if l == ")":
+            break
+        if l:
+            out.append(l)
+    return out
+
+
+def walls_stl(patch="walls", out="walls.stl"):
+    """The DEM walls: the gas mesh's wall patch as an STL, its axis-aligned
+    faces merged into maximal rectangles (the stair-stepped mesh's walls are
+    coplanar squares; LIGGGHTS' mesh walls cost per triangle and step, 2160
+    triangles took 0.9 ms per DEM step in the quick mode, most of the DEM's
+    time). The merged walls cover exactly the same surface."""
+    mesh = here / "constant" / "polyMesh"
+    pts = [tuple(float(w) for w in l.strip("()").split()) for l in read_foam_list(mesh / "points")]
+    faces = [[int(w) for w in l[l.index("(") + 1:l.index(")")].split()] for l in read_foam_list(mesh / "faces")]
+    btext = (mesh / "boundary").read_text()
+    i = btext.index(f"    {patch}\n")
+    block = btext[i:btext.index("}", i)]
+    get = lambda key: int(block.split(key)[1].split(";")[0])
+    start, n = get("startFace"), get("nFaces")
+    groups = {}
+    for f in faces[start:start + n]:
+        P = [pts[k] for k in f]
+        lo = [min(q[a] for q in P) for a in range(3)]
+        hi = [max(q[a] for q in P) for a in range(3)]
+        ext = [hi[a] - lo[a] for a in range(3)]
+        axis = min(range(3), key=lambda a: ext[a])
+        if len(f) != 4 or ext[axis] > 1e-9 * max(ext):
+            sys.exit(f"walls: face {f} of patch {patch} is not an axis-aligned rectangle")
+        # outward normal of the face (OpenFOAM: points out of the domain)
+        e1 = [P[1][a] - P[0][a] for a in range(3)]
+        e2 = [P[2][a] - P[1][a] for a in range(3)]
+        nrm = e1[(axis + 1) % 3] * e2[(axis + 2) % 3] - e1[(axis + 2) % 3] * e2[(axis + 1) % 3]
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        key = (axis, 1 if nrm > 0 else -1, round(lo[axis], 12))
+        groups.setdefault(key, []).append([round(lo[u], 12), round(hi[u], 12), round(lo[v], 12), round(hi[v], 12)])
+
+    def merge(rects, a, b):
+        """Merge rectangles sharing the extent in the other direction and
+        touching along [a, b] (indices of lo/hi in the rectangle)."""
+        other = [k for k in range(4) if k not in (a, b)]
+        rects = sorted(rects, key=lambda r: (r[other[0]], r[other[1]], r[a]))
+        out = []
+        for r in rects:
+            q = out[-1] if out else None
+            if q and q[other[0]] == r[other[0]] and q[other[1]] == r[other[1]] and abs(q[b] - r[a]) < 1e-12:
+                q[b] = r[b]
+            else:
+                out.append(list(r))
+        return out
+
+    tris = []
+    for (axis, sign, c), rects in groups.items():
+        rects = merge(merge(rects, 2, 3), 0, 1)
+        u, v = (axis + 1) % 3, (axis + 2) % 3
+        for (u0, u1, v0, v1) in rects:
+            corners = []
+            for (uu, vv) in ((u0, v0), (u1, v0), (u1, v1), (u0, v1)):
+                q = [0.0, 0.0, 0.0]
+                q[axis], q[u], q[v] = c, uu, vv
+                corners.append(q)
+            if sign < 0:
+                corners.reverse()
+            nv = [0.0, 0.0, 0.0]
+            nv[axis] = float(sign)
+            tris.append((nv, corners[0], corners[1], corners[2]))
+            tris.append((nv, corners[0], corners[2], corners[3]))
+    lines = ["solid walls"]
+    for nv, a, b, c3 in tris:
+        lines.append(f"  facet normal {nv[0]:g} {nv[1]:g} {nv[2]:g}\n    outer loop")
+        lines += [f"      vertex {q[0]:.9g} {q[1]:.9g} {q[2]:.9g}" for q in (a, b, c3)]
+        lines.append("    endloop\n  endfacet")
+    lines.append("endsolid walls")
+    (here / out).write_text("\n".join(lines) + "\n")
+    print(f"walls: {n} faces of patch {patch} merged into {len(tris) // 2} rectangles ({len(tris)} triangles) in {out}")
 
 
 # ---- bed -------------------------------------------------------------------------
@@ -376,8 +555,7 @@ def bed():
     (here / "constant").mkdir(exist_ok=True)
     (here / "constant" / "bed.csv").write_text("\n".join(out) + "\n")
     # LIGGGHTS data file of the frozen bed: id type diameter density x y z
-    g = {w[1]: float(w[3]) for w in (l.split() for l in (here / "geometry.in").read_text().splitlines())
-         if len(w) == 4 and w[2] == "equal"}
+    g = dem_variables(here)
     rho = {1: g["rhoSteel"], 2: g["rhoSteel"], 3: g["rhoAlu"]}
     lines = ["LIGGGHTS data file: the frozen packed bed (packedbed.py bed)", "",
              f"{len(beads)} atoms", "4 atom types", "",
@@ -389,8 +567,10 @@ def bed():
     # porosity: global per layer, radial in the column's layers
     counts = {t: sum(1 for b in beads if b[0] == t) for t in (1, 2, 3)}
     # every layer must reach its top (the pour deletes what lies above it)
-    for t, name, top, d in ((1, "diffuser", Z_CONE, D_DIFFUSER), (2, "extra bed", g["zExtra"], D_EXTRA),
-                            (3, "alumina", g["zBed"], g["dAlu"])):
+    layers = [(1, "diffuser", Z_CONE, D_DIFFUSER), (3, "alumina", g["zBed"], g["dAlu"])]
+    if g["nExtra"] > 0:
+        layers.insert(1, (2, "extra bed", g["zExtra"], D_EXTRA))
+    for t, name, top, d in layers:
         high = max((b[3] for b in beads if b[0] == t), default=-1.0)
         if high < top - d:
             sys.exit(f"bed: the {name} layer ends at z = {high:.4f} (highest bead centre), below its top "
@@ -421,8 +601,7 @@ def read_of_table(path):
 
 
 def results():
-    env = dict(l.split("=", 1) for l in (here / "setup.env").read_text().split("\n") if l)
-    env = {k: v.strip('"') for k, v in env.items()}
+    env = read_env(here)
     areas = [float(z) for z in env["AREAS"].split()]
     taps = [float(z) for z in env["TAPS"].split()]
     pp = here / "postProcessing"
@@ -463,6 +642,37 @@ def results():
     print("end of run:")
     for f in ("holdUp.csv", "fines.csv", "pressureDrop.csv"):
         print(f"  {f}: {(pp / f).read_text().splitlines()[0]}\n  {' ' * len(f)}  {last(f)}")
+
+
+def plots():
+    """PNG plots of hold-up per area and of the section pressure drops
+    against time (gnuplot, pngcairo), from the CSV files."""
+    import shutil
+    import subprocess
+    pp = here / "postProcessing"
+    name = read_env(here).get("CASE", here.name)
+    if not shutil.which("gnuplot"):
+        sys.exit("plots: gnuplot is not installed (etc/install-dependencies installs gnuplot-nox)")
+    script = f"""
+set terminal pngcairo size 900,560 font ",11" noenhanced
+set datafile separator ","
+set key outside right
+set grid
+set xlabel "time [s]"
+set output "{pp / 'holdUp.png'}"
+set title "{name}: hold-up of the fines per area (vol % of the area's volume)"
+set ylabel "hold-up [vol %]"
+plot for [k=2:6] "{pp / 'holdUp.csv'}" using 1:k with lines lw 2 title columnheader(k)
+set output "{pp / 'pressureDrop.png'}"
+set title "{name}: section pressure drops P1-P3 (wall probes and cross-section means)"
+set ylabel "pressure drop [Pa]"
+plot for [k=2:4] "{pp / 'pressureDrop.csv'}" using 1:k with lines lw 2 title columnheader(k), \\
+     for [k=5:7] "{pp / 'pressureDrop.csv'}" using 1:k with lines dt 2 lw 2 title columnheader(k)
+"""
+    r = subprocess.run(["gnuplot"], input=script, text=True, capture_output=True)
+    if r.returncode != 0:
+        sys.exit(f"plots: gnuplot failed: {r.stderr.strip()}")
+    print(f"plots: {pp / 'holdUp.png'}, {pp / 'pressureDrop.png'}")
 
 
 def latest(folder):
@@ -512,9 +722,8 @@ def fractions(dirs):
     out = []
     for d in dirs:
         d = pathlib.Path(d).resolve()
-        env = {k: v.strip('"') for k, v in (l.split("=", 1) for l in (d / "setup.env").read_text().splitlines() if l)}
-        g = {w[1]: float(w[3]) for w in (l.split() for l in (d / "geometry.in").read_text().splitlines())
-             if len(w) == 4 and w[2] == "equal"}
+        env = read_env(d)
+        g = dem_variables(d)
         areas = [float(z) for z in env["AREAS"].split()]
         hold = list(csv.DictReader((d / "postProcessing" / "holdUp.csv").open()))[-1]
         fines = list(csv.DictReader((d / "postProcessing" / "fines.csv").open()))[-1]
@@ -535,8 +744,12 @@ if __name__ == "__main__":
         setup(sys.argv[2], sys.argv[3], *sys.argv[4:5])
     elif cmd == "bed":
         bed()
+    elif cmd == "walls":
+        walls_stl()
     elif cmd == "results":
         results()
+    elif cmd == "plots":
+        plots()
     elif cmd == "fractions":
         fractions(sys.argv[2:])
     elif cmd == "check":

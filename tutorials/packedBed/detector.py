@@ -1,0 +1,225 @@
+#!/usr/bin/python3
+"""Blockage-onset detector of the packed-bed cases (issue 6, spec section 2).
+
+  detector.py [CASEDIR] [--fill F] [--rise R] [--baseline T] [--csv FILE]
+
+The verdict comes from the simulation only: the local hold-up of the fines
+(the holdUp field of the time folders, per cell) and the rise of the
+section pressure drops (postProcessing/pressureDrop.csv). Blockage starts in
+an area at the first written time when both hold:
+
+  1. local hold-up: in its most filled cell the fines fill at least F of the
+     pore volume the bed leaves, phi = holdUp/100 / (voidFraction +
+     holdUp/100) >= F (default 0.05), and that cell's fines have not
+     decreased since the previous written time (they accumulate there, they
+     do not pass);
+  2. pressure: the section pressure drop over that cell's height (P1, P2 or
+     P3, the cross-section means) has risen at least R (default 0.10) above
+     its clean-bed value, the mean over the first T seconds after the
+     start-up (default: the first 10 % of the run, from its second sample),
+     and it is still rising (its mean over the last 10 % of the samples up
+     to that time is above the mean of the 10 % before).
+
+Beside the verdict, and never as the verdict, the criteria the study cites
+are reported as predictions: the hydraulic diameter D_h = (2/3) eps /
+(1 - eps) D_p against 6 and 5 fines diameters, and d_p/D_p against the
+experiments' critical ratio 0.11-0.12.
+
+Writes postProcessing/blockage.csv (one row per written time: time, area,
+z of the most filled cell, phi, section, relative pressure rise, onset 0/1)
+and prints the verdict; exits 0 (a verdict is a result, not a failure) or 2
+when the case's outputs are missing. Python 3 standard library only.
+"""
+import argparse
+import csv
+import math
+import pathlib
+import re
+import sys
+
+
+def read_env(folder):
+    lines = (folder / "setup.env").read_text().splitlines()
+    return {k: v.strip('"') for k, v in (l.split("=", 1) for l in lines if "=" in l)}
+
+
+def dem_variables(folder):
+    g = {}
+    for name in ("bed.in", "geometry.in"):
+        p = folder / name
+        if not p.is_file():
+            continue
+        for w in (l.split() for l in p.read_text().splitlines()):
+            if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
+                g[w[1]] = float(w[3])
+    return g
+
+
+def read_internal_field(path, n=None):
+    """The internalField of an ascii OpenFOAM scalar field: a list of floats
+    (a uniform value is repeated n times)."""
+    text = path.read_text()
+    m = re.search(r"internalField\s+uniform\s+([^;\s]+)\s*;", text)
+    if m:
+        if n is None:
+            raise ValueError(f"{path}: uniform internalField and no cell count")
+        return [float(m.group(1))] * n
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+    if not m:
+        raise ValueError(f"{path}: no ascii scalar internalField")
+    count = int(m.group(1))
+    body = text[m.end():text.index(")", m.end())]
+    vals = [float(w) for w in body.split()]
+    if len(vals) != count:
+        raise ValueError(f"{path}: {len(vals)} values, header says {count}")
+    return vals
+
+
+def time_folders(case):
+    out = []
+    for d in case.iterdir():
+        try:
+            t = float(d.name)
+        except ValueError:
+            continue
+        if d.is_dir() and t > 0 and (d / "holdUp").is_file():
+            out.append((t, d))
+    return sorted(out)
+
+
+def predictions(g, porosity):
+    d, D = g["dFine"], g["dAlu"]
+    Dh = 2.0 / 3.0 * porosity / (1 - porosity) * D
+    return {
+        "d_p/D_p": d / D,
+        "D_h [m]": Dh,
+        "D_h/d_p": Dh / d,
+        "hydraulic (6 d_p)": "blocks" if Dh / d <= 6 else "passes",
+        "hydraulic (5 d_p)": "blocks" if Dh / d <= 5 else "passes",
+        "critical ratio 0.11-0.12": ("blocks" if d / D > 0.12 else
+                                     "passes" if d / D < 0.11 else "borderline"),
+    }
+
+
+def alumina_porosity(case):
+    p = case / "constant" / "porosity.csv"
+    if p.is_file():
+        for row in csv.DictReader(p.open()):
+            if row["layer"] == "alumina":
+                return float(row["porosity"])
+    return 0.4
+
+
+def detect(case, fill=0.05, rise=0.10, baseline=None, out=None):
+    case = pathlib.Path(case).resolve()
+    pp = case / "postProcessing"
+    missing = [f for f in (case / "setup.env", pp / "pressureDrop.csv", case / "0" / "Cz")
+               if not f.exists()]
+    if missing:
+        print("detector: missing " + ", ".join(str(m) for m in missing), file=sys.stderr)
+        return None
+    env = read_env(case)
+    g = dem_variables(case)
+    areas = [float(z) for z in env["AREAS"].split()]
+    taps = [float(z) for z in env["TAPS"].split()]
+    zc = read_internal_field(case / "0" / "Cz")
+    n = len(zc)
+    zBed = g.get("zBed", areas[-1])
+
+    # pressure: the cross-section means of the three sections
+    rows = list(csv.DictReader((pp / "pressureDrop.csv").open()))
+    tp = [float(r["time"]) for r in rows]
+    dp = [[float(r[f"P{k}_mean"]) for r in rows] for k in (1, 2, 3)]
+    tEnd = tp[-1]
+    if baseline is None:
+        baseline = 0.1 * tEnd
+    clean = []
+    for k in range(3):
+        vals = [v for t, v in zip(tp[1:], dp[k][1:]) if t <= tp[1] + baseline] or [dp[k][1]]
+        clean.append(sum(vals) / len(vals))
+
+    def section_of(z):
+        for k in range(3):
+            if taps[k] <= z < taps[k + 1]:
+                return k
+        return None
+
+    def rising(k, t):
+        vals = [v for tt, v in zip(tp, dp[k]) if tt <= t]
+        m = max(2, len(vals) // 10)
+        if len(vals) < 2 * m:
+            return False
+        return sum(vals[-m:]) / m > sum(vals[-2 * m:-m]) / m
+
+    onset, table, prev = None, [], {}
+    for t, d in time_folders(case):
+        hu = read_internal_field(d / "holdUp", n)
+        af = read_internal_field(d / "voidFraction", n)
+        best = None   # (phi, cell) over the bed's cells of areas 2-5
+        for c in range(n):
+            if not (areas[1] <= zc[c] < min(areas[-1], zBed)) or hu[c] <= 0:
+                continue
+            phi = hu[c] / 100 / (af[c] + hu[c] / 100)
+            if best is None or phi > best[0]:
+                best = (phi, c)
+        if best is None:
+            table.append((t, "", "", 0.0, "", "", 0))
+            continue
+        phi, c = best
+        z = zc[c]
+        area = next(k for k in range(1, 6) if areas[k - 1] <= z < areas[k])
+        s = section_of(z)
+        if s is None:
+            relRise = float("nan")
+        else:
+            i = min(range(len(tp)), key=lambda j: abs(tp[j] - t))
+            relRise = dp[s][i] / clean[s] - 1 if clean[s] > 0 else float("nan")
+        accumulating = hu[c] >= prev.get(c, 0.0)
+        hit = (phi >= fill and accumulating and s is not None and relRise >= rise and rising(s, t))
+        prev = {cc: hu[cc] for cc in range(n)}
+        table.append((t, area, z, phi, f"P{s + 1}" if s is not None else "", relRise, int(hit)))
+        if hit and onset is None:
+            onset = (t, area, z, phi, s, relRise)
+
+    if out is None:
+        out = pp / "blockage.csv"
+    with open(out, "w") as f:
+        f.write("time,area,z,poreFill,section,pressureRise,onset\n")
+        for r in table:
+            f.write(",".join("" if v == "" else (f"{v:.6g}" if isinstance(v, float) else str(v)) for v in r) + "\n")
+
+    pred = predictions(g, alumina_porosity(case)) if "dFine" in g and "dAlu" in g else {}
+    name = env.get("CASE", case.name)
+    print(f"=== blockage detector: {name} ({len(table)} written times up to t = {tEnd:g} s) ===")
+    print(f"criteria: pore fill >= {fill:g} in a cell of areas 2-5, still accumulating, and its section's"
+          f" pressure drop >= {100 * rise:g} % above the clean bed (first {baseline:g} s) and rising")
+    if onset:
+        t, area, z, phi, s, r = onset
+        print(f"VERDICT: blockage starts at t = {t:g} s in area {area} (cell at z = {z:.4f} m): "
+              f"fines fill {100 * phi:.1f} % of its pores, P{s + 1} is {100 * r:+.1f} % above the clean bed")
+    else:
+        peak = max(table, key=lambda r: r[3]) if table else None
+        rises = [(100 * (max(v for tt, v in zip(tp, dp[k]) if tt > tp[1] + baseline) / clean[k] - 1)
+                  if clean[k] > 0 and tEnd > tp[1] + baseline else float("nan")) for k in range(3)]
+        print("VERDICT: no blockage: " + (f"the most filled cell reached a pore fill of {100 * peak[3]:.2f} % "
+              f"(area {peak[1]}, t = {peak[0]:g} s); " if peak and peak[3] > 0 else "no fines in the bed's areas 2-5; ")
+              + "largest pressure rises P1/P2/P3: " + " / ".join(f"{r:+.1f} %" for r in rises))
+    if pred:
+        print("predictions (not the verdict): " + "; ".join(
+            f"{k} {v:.4g}" if isinstance(v, float) else f"{k}: {v}" for k, v in pred.items()))
+    return {"blocks": onset is not None, "onset": onset, "predictions": pred}
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("case", nargs="?", default=".")
+    ap.add_argument("--fill", type=float, default=0.05, help="pore fill of a cell (0-1), default 0.05")
+    ap.add_argument("--rise", type=float, default=0.10, help="relative pressure rise, default 0.10")
+    ap.add_argument("--baseline", type=float, default=None, help="clean-bed window [s]")
+    ap.add_argument("--csv", default=None, help="output file (default postProcessing/blockage.csv)")
+    a = ap.parse_args()
+    for name, v, lo, hi in (("--fill", a.fill, 0, 1), ("--rise", a.rise, 0, 100)):
+        if not (lo < v < hi):
+            sys.exit(f"detector.py: {name} {v} is not allowed: it must lie in ({lo}, {hi})")
+    r = detect(a.case, a.fill, a.rise, a.baseline, a.csv)
+    sys.exit(2 if r is None else 0)
