@@ -138,12 +138,19 @@ def ergun(case):
     report(sim, ref, f"Pa/m t_end {float(rows[-1][0]):.6g}")
 
 
-def mean_window(samples):
+def mean_window(samples, blocks=5):
+    """Mean over t = 0.06-0.16 s, its sample count, and the standard error
+    of the mean in % from <blocks> consecutive blocks (the samples are
+    correlated in time, so the plain standard error would be too small)."""
     s = SETTLING
     w = [v for t, v in samples if s["t_lo"] - 1e-9 <= t <= s["t_hi"] + 1e-9 and v == v]
     if len(w) < 5:
         sys.exit(f"peer.py: only {len(w)} samples in t = {s['t_lo']}-{s['t_hi']} s")
-    return sum(w) / len(w), len(w)
+    m = sum(w) / len(w)
+    n = len(w) // blocks
+    bm = [sum(w[i * n:(i + 1) * n]) / n for i in range(blocks)]
+    se = math.sqrt(sum((b - m) ** 2 for b in bm) / (blocks - 1) / blocks)
+    return m, len(w), 100 * se / abs(m)
 
 
 def model_extra(sim, law):
@@ -156,8 +163,8 @@ def model_extra(sim, law):
 def settling_bedflow(case, law=""):
     rows = [l.split() for l in (pathlib.Path(case) / "settling.dat").read_text().splitlines()
             if l and l[0].isdigit()]
-    v, n = mean_window([(float(r[0]), -float(r[1])) for r in rows])
-    report(v, richardson_zaki()[0], f"m/s samples {n}" + model_extra(v, law))
+    v, n, se = mean_window([(float(r[0]), -float(r[1])) for r in rows])
+    report(v, richardson_zaki()[0], f"m/s samples {n} se {se:.3f}" + model_extra(v, law))
 
 
 def read_lagrangian(path, width):
@@ -197,8 +204,8 @@ def settling_dpm_samples(case):
 
 
 def settling_dpm(case, law="DPMFoam-ErgunWenYu"):
-    v, n = mean_window(settling_dpm_samples(case))
-    report(v, richardson_zaki()[0], f"m/s samples {n}" + model_extra(v, law))
+    v, n, se = mean_window(settling_dpm_samples(case))
+    report(v, richardson_zaki()[0], f"m/s samples {n} se {se:.3f}" + model_extra(v, law))
 
 
 def dpm_displacement(case):
@@ -258,8 +265,10 @@ def row(csv, scene, code, setup, times, sim_time, error_line, note):
     kv = dict(zip(e[7::2], e[8::2]))
     with open(csv, "a") as f:
         f.write(",".join([scene, code, setup.replace(",", ";"), f"{wall:.3f}", f"{cpu:.3f}", f"{float(sim_time):.6g}", sim, ref, unit, pct,
-                          kv.get("model", ""), kv.get("model_error", ""), note.replace(",", ";")]) + "\n")
+                          kv.get("model", ""), kv.get("model_error", ""), kv.get("se", ""),
+                          note.replace(",", ";")]) + "\n")
     print(f"  {scene:<8} {code:<8} {setup:<40} wall {wall:8.2f} s  cpu {cpu:8.2f} s  error {float(pct):+8.3f} %"
+          + (f" +- {float(kv['se']):.2f}" if "se" in kv else "")
           + (f"  (of {len(t)} runs: median)" if len(t) > 1 else ""))
 
 
@@ -299,15 +308,17 @@ def table(csv, md):
         bw, bc, _ = base.get(r[0], (float("nan"),) * 2 + ("",))
         err = float(r[9])
         out.append(f"| {r[0]} | {r[1]} | {r[2]} | {w:.2f} | {c:.2f} | {r[5]} | "
-                   + (f"{float(r[6]):.5g} {r[8]} | {float(r[7]):.5g} {r[8]} | {err:+.3f} % | " if err == err
+                   + (f"{float(r[6]):.5g} {r[8]} | {float(r[7]):.5g} {r[8]} | {err:+.3f} %"
+                      + (f" ± {float(r[12]):.2f}" if r[12] else "") + " | " if err == err
                       else f"not run | {float(r[7]) if r[7] != 'nan' else richardson_zaki()[0]:.5g} {r[8]} | not run | ")
                    + f"{w / bw:.2f} | {c / bc:.2f} | "
-                   + (f"{float(r[11]):+.2f} % (of {float(r[10]):.5g})" if r[11] else "") + f" | {r[12]} |")
+                   + (f"{float(r[11]):+.2f} % (of {float(r[10]):.5g})" if r[11] else "") + f" | {r[13]} |")
     out.append("")
     out.append("Ratios: this row's time over the scene's first bedflow row ("
                + "; ".join(f"{k}: {v[2]}" for k, v in base.items()) + "). Above 1: slower than bedflow. "
                "Error vs own drag law: against the uniform-suspension balance of the drag law the code "
-               "implements (bench/peer/peer.py uniform_balance), which separates the numerics from the law.")
+               "implements (bench/peer/peer.py uniform_balance), which separates the numerics from the law. "
+               "± : standard error of the time average (5 blocks of 20 ms), in percentage points.")
     out += [""] + equal_error(rows)
     pathlib.Path(md).write_text("\n".join(out) + "\n")
     print("\n".join(out))
@@ -330,8 +341,10 @@ def equal_error(rows):
                 for c, v in runs.items()}
         b, d = best["bedflow"], best["DPMFoam"]
         ratio = float(d[4]) / float(b[4])
-        out.append(f"| {scene} | {level:.2f} % | {b[2]}: {float(b[4]):.2f} s, {float(b[9]):+.3f} % "
-                   f"| {d[2]}: {float(d[4]):.2f} s, {float(d[9]):+.3f} % | {ratio:.2f} "
+        def pm(r):
+            return f" ± {float(r[12]):.2f}" if r[12] else ""
+        out.append(f"| {scene} | {level:.2f} % | {b[2]}: {float(b[4]):.2f} s, {float(b[9]):+.3f} %{pm(b)} "
+                   f"| {d[2]}: {float(d[4]):.2f} s, {float(d[9]):+.3f} %{pm(d)} | {ratio:.2f} "
                    f"| {'met' if ratio >= 3 else 'not met'} |")
     return out
 
