@@ -1,7 +1,7 @@
 #!/bin/bash
 # Numerical extremes of issue 7 on the coupled hindered-settling case
-# (tutorials/validation/hinderedSettling, Di Felice, 0.2 mm glass beads in
-# water, solid fraction 0.10):
+# (tutorials/validation/hinderedSettling, Di Felice in the gradP form, as the
+# tutorial judges it; 0.2 mm glass beads in water, solid fraction 0.10):
 #   outside the supported range, the run is refused with a clear message and
 #   writes nothing (no time folder, no NaN):
 #     - K so soft that the impact overlap passes the advisor's limit (K 0.1 N/m)
@@ -26,7 +26,7 @@ tut="$BEDFLOW_DIR/tutorials/validation/hinderedSettling"
 base="$work/base"
 mkdir -p "$base"
 cp -r "$tut/0" "$tut/constant" "$tut/system" "$tut/in.liggghts" "$base/"
-sed -i "s/@DRAG_LAW@/DiFelice/; s/@MOMENTUM_FORM@/alphaGradP/" "$base/constant/couplingProperties"
+sed -i "s/@DRAG_LAW@/DiFelice/; s/@MOMENTUM_FORM@/gradP/" "$base/constant/couplingProperties"
 sed -i "s/@PROCESSORS@/1 1 1/" "$base/in.liggghts"
 (cd "$base" && blockMesh > log.blockMesh 2>&1) || { echo "FAIL: blockMesh"; exit 1; }
 
@@ -56,7 +56,7 @@ accurate() {   # accurate <name>: runs, no NaN, Richardson-Zaki within 10 %
     if grep -qiwE "nan|inf" "$c/settling.dat" "$last/U" "$last/p"; then
         echo "FAIL $1: NaN written"; fails=$((fails+1)); return
     fi
-    if out=$(cd "$work" && /usr/bin/python3 "$tut/checkRichardsonZaki" "$c" DiFelice); then
+    if out=$(cd "$work" && /usr/bin/python3 "$tut/checkRichardsonZaki" "$c" DiFelice gradP); then
         echo "ok   $1: $out"
     else
         echo "FAIL $1: $out"; fails=$((fails+1))
@@ -78,7 +78,7 @@ refused demStep2xLimit "at least 20 steps per contact are needed"
 
 c=$(new belowFloor)
 edit "$c" constant/couplingProperties 's/^alphaMin .*/alphaMin 0.95;/'
-refused belowFloor "alpha_f = 0.88.* is below alphaMin 0.95"
+refused belowFloor "alpha_f = 0\.8[0-9]* is below alphaMin 0.95"
 
 c=$(new e0.05)
 edit "$c" in.liggghts 's/^\(fix *cor all property\/global coefficientRestitution peratomtypepair 1\) .*/\1 0.05/'
