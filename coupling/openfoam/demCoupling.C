@@ -72,7 +72,8 @@ Foam::bedflow::demCoupling::demCoupling
     subPoints_(modelPoints(props.voidFraction)),
     nDemSteps_(0),
     restarted_(false),
-    minResponseTime_(VGREAT)
+    minResponseTime_(VGREAT),
+    advised_(false)
 {
     // Without -parallel OpenFOAM leaves MPI alone: LIGGGHTS needs it
     int initialised = 0;
@@ -358,8 +359,16 @@ Foam::bedflow::demCoupling::solidFraction() const
 }
 
 
-void Foam::bedflow::demCoupling::advise() const
+void Foam::bedflow::demCoupling::advise()
 {
+    // Once, at the first coupling step with particles (they may be injected
+    // later than the start)
+    if (advised_ || returnReduce(label(local_.size()), sumOp<label>()) == 0)
+    {
+        return;
+    }
+    advised_ = true;
+
     // Coupling interval against the fastest particle response time: the DEM
     // integrates a drag frozen over the CFD step, which is only stable and
     // accurate while the step is short against m_p/C_p
@@ -541,16 +550,15 @@ void Foam::bedflow::demCoupling::sendForces
         const auto& q = received_[k];
         const vector Up(q.velocity[0], q.velocity[1], q.velocity[2]);
         const scalar vp = 4.0/3.0*constant::mathematical::pi*pow3(q.radius);
-        vector drag(Zero), gradpForce(gradPForm ? -vp*rho*g : vector::zero);
+        // per kernel weight (the weights of a particle sum to 1 over the
+        // CFD ranks its kernel touches; toDem sums the ranks' parts)
+        vector drag(Zero), gradpForce(Zero);
         for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
         {
             const label celli = kernelCell_[j];
             const scalar w = kernelWeight_[j];
             drag += w*Cp_[k]*(U[celli] - Up);
-            if (!gradPForm)
-            {
-                gradpForce -= w*vp*rho*tgradp()[celli];
-            }
+            gradpForce -= w*vp*rho*(gradPForm ? g : tgradp()[celli]);
         }
         const vector F = drag + gradpForce;
         forces[k] = {F.x(), F.y(), F.z()};

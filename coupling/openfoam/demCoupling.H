@@ -83,6 +83,9 @@ class demCoupling
     //- Smallest m_p/C_p seen on this rank [s]
     scalar minResponseTime_;
 
+    //- The advisor has checked this run (at its first step with particles)
+    bool advised_;
+
     //- Wall time spent [s]: in the DEM, in the coupling (exchange,
     //  location, void fraction, drag, forces), and the coupling steps
     mutable double demSeconds_ = 0, couplingSeconds_ = 0;
@@ -121,10 +124,11 @@ public:
     //- Receive the DEM's current particles (no DEM steps)
     void receive();
 
-    //- Checks of the coupling settings against the particles, after the
-    //  first updateDrag: coupling interval vs particle response time
-    //  (refused above 1), particle vs cell size for the void-fraction model
-    void advise() const;
+    //- Checks of the coupling settings against the particles, once, after
+    //  the first updateDrag that has particles: coupling interval vs
+    //  particle response time, particle vs cell size for the void-fraction
+    //  model (each refused, warned or off as couplingProperties' advisor says)
+    void advise();
 
     //- Solid volume fraction of the moving particles per local cell
     tmp<volScalarField::Internal> solidFraction() const;

@@ -103,7 +103,8 @@ Foam::bedflow::fixedBed::fixedBed
 
     // the beads' volume inside the mesh, as the void fraction counts it;
     // the bed never moves, so once
-    volumeInMesh_ = gSum(solidFraction()().field()*mesh.V().field());
+    alphaBed_ = solidFraction()().field();
+    volumeInMesh_ = gSum(alphaBed_*mesh.V().field());
 
     Info<< "fixedBed: " << nParticles_ << " particles from " << file
         << ", void-fraction model " << props.voidFraction
@@ -200,7 +201,8 @@ void Foam::bedflow::fixedBed::reportForces
     forAll(V, celli)
     {
         drag += props_.rhoGas*Kd[celli]*U[celli]*V[celli];
-        gradpForce -= props_.rhoGas*(1 - alphaf[celli])
+        // the bed's own volume (1 - alpha_f also holds moving particles)
+        gradpForce -= props_.rhoGas*alphaBed_[celli]
             *(gradPForm ? g : tgradp()[celli])*V[celli];
     }
     reduce(drag, sumOp<vector>());

@@ -50,6 +50,7 @@ class fixedBed
     label nParticles_;
     label nOutside_;
     scalar volumeInMesh_;   //!< the beads' volume inside the mesh [m3]
+    scalarField alphaBed_;  //!< the bed's solid fraction per cell
 
 public:
 

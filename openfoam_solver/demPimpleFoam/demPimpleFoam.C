@@ -73,6 +73,7 @@ int main(int argc, char *argv[])
             dem->evolve();
             #include "updateVoidFraction.H"
             dem->updateDrag(alphaf, U, laminarTransport.nu()(), KdDem, KdUp);
+            dem->advise();   // once, at the first step with particles
         }
 
         while (pimple.loop())

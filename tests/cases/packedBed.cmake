@@ -29,3 +29,12 @@ add_test(NAME case.packedBed.blockageDetector
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/tutorial.sh
                  tutorials/packedBed/blockage ${CASE_WORK}/packedBed/blockage)
 set_tests_properties(case.packedBed.blockageDetector PROPERTIES LABELS "case" TIMEOUT 900)
+
+# Opt-in (label full, ./Alltest --with-full): a 0.01 s stretch of each case
+# at the study's full scale, which pours the whole bed first; reports the
+# throughput docs/cluster.md extrapolates (tests/cases/fullstretch.sh)
+foreach(c case1 case2 case3 case4 case5)
+    add_test(NAME case.packedBed.${c}.fullStretch
+             COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/fullstretch.sh ${c} ${CASE_WORK}/packedBed/${c}-full 0.01)
+    set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES LABELS "full" TIMEOUT 36000)
+endforeach()

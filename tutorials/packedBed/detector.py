@@ -5,20 +5,27 @@
 
 The verdict comes from the simulation only: the local hold-up of the fines
 (the holdUp field of the time folders, per cell) and the rise of the
-section pressure drops (postProcessing/pressureDrop.csv). Blockage starts in
-an area at the first written time when both hold:
+section pressure drops (postProcessing/pressureDrop.csv). Each tapped
+section (P1, P2, P3: between the taps) is judged on its own; blockage starts
+in a section at the first written time when both hold:
 
-  1. local hold-up: in its most filled cell the fines fill at least F of the
-     pore volume the bed leaves, phi = holdUp/100 / (voidFraction +
-     holdUp/100) >= F (default 0.05), and that cell's fines have not
-     decreased since the previous written time (they accumulate there, they
-     do not pass);
-  2. pressure: the section pressure drop over that cell's height (P1, P2 or
-     P3, the cross-section means) has risen at least R (default 0.10) above
-     its clean-bed value, the mean over the first T seconds after the
-     start-up (default: the first 10 % of the run, from its second sample),
-     and it is still rising (its mean over the last 10 % of the samples up
-     to that time is above the mean of the 10 % before).
+  1. local hold-up: in the section's most filled cell of the bed the fines
+     fill at least F of the pore volume the bed leaves, phi = holdUp/100 /
+     (voidFraction + holdUp/100) >= F (default 0.05), and that cell's fines
+     have not decreased since the previous written time (they accumulate
+     there, they do not pass);
+  2. pressure: the section's pressure drop (cross-section means, the last
+     sample at or before that time) has risen at least R (default 0.10)
+     above its clean-bed value and is still rising (the least-squares slope
+     over the last 20 % of the run up to that time, at least 5 samples, is
+     positive). The clean-bed value is the mean over [T/2, T], T the time
+     the fines first reach the bed (fines.csv) but at least 5 % of the run:
+     after the gas's start-up, before the fines load the bed (--baseline T
+     sets T).
+
+A filled cell outside the tapped sections (below the lowest tap, e.g. the
+first alumina layers of model A) cannot be judged: it is reported as not
+measured, never as passing.
 
 Beside the verdict, and never as the verdict, the criteria the study cites
 are reported as predictions: the hydraulic diameter D_h = (2/3) eps /
@@ -128,15 +135,42 @@ def detect(case, fill=0.05, rise=0.10, baseline=None, out=None):
 
     # pressure: the cross-section means of the three sections
     rows = list(csv.DictReader((pp / "pressureDrop.csv").open()))
+    times = time_folders(case)
+    if len(rows) < 3 or not times:
+        print(f"detector: {case} has {len(rows)} pressure samples and {len(times)} written times with holdUp:"
+              " at least 3 and 1 are needed", file=sys.stderr)
+        return None
     tp = [float(r["time"]) for r in rows]
     dp = [[float(r[f"P{k}_mean"]) for r in rows] for k in (1, 2, 3)]
     tEnd = tp[-1]
+    # the clean bed: after the gas's start-up, before the fines reach the bed
+    # (or early in the run if they start inside it): samples in [tb/2, tb]
     if baseline is None:
-        baseline = 0.1 * tEnd
+        tFines = None
+        fines = pp / "fines.csv"
+        if fines.is_file():
+            tFines = next((float(r["time"]) for r in csv.DictReader(fines.open()) if int(r["inBed"]) > 0), None)
+        baseline = max(tFines if tFines is not None else 0.1 * tEnd, 0.05 * tEnd)
     clean = []
     for k in range(3):
-        vals = [v for t, v in zip(tp[1:], dp[k][1:]) if t <= tp[1] + baseline] or [dp[k][1]]
+        vals = [v for t, v in zip(tp[1:], dp[k][1:]) if baseline / 2 <= t <= baseline] or [dp[k][1]]
         clean.append(sum(vals) / len(vals))
+
+    def sample_at(t):
+        """Index of the last pressure sample at or before t."""
+        return max([j for j in range(len(tp)) if tp[j] <= t + 1e-12] or [0])
+
+    def rising(k, t):
+        """Least-squares slope of section k's pressure drop over the last
+        20 % of the run up to t (at least 5 samples) is positive."""
+        j1 = sample_at(t)
+        j0 = min([j for j in range(j1 + 1) if tp[j] >= 0.8 * t] or [j1])
+        j0 = min(j0, max(0, j1 - 4))
+        xs, ys = tp[j0:j1 + 1], dp[k][j0:j1 + 1]
+        if len(xs) < 5:
+            return False
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) > 0
 
     def section_of(z):
         for k in range(3):
@@ -144,42 +178,37 @@ def detect(case, fill=0.05, rise=0.10, baseline=None, out=None):
                 return k
         return None
 
-    def rising(k, t):
-        vals = [v for tt, v in zip(tp, dp[k]) if tt <= t]
-        m = max(2, len(vals) // 10)
-        if len(vals) < 2 * m:
-            return False
-        return sum(vals[-m:]) / m > sum(vals[-2 * m:-m]) / m
-
-    onset, table, prev = None, [], {}
-    for t, d in time_folders(case):
+    n = len(zc)
+    inBed = [c for c in range(n) if areas[1] <= zc[c] < min(areas[-1], zBed)]
+    onset, table, prev, unmeasured = None, [], [0.0] * n, None
+    for t, d in times:
         hu = read_internal_field(d / "holdUp", n)
         af = read_internal_field(d / "voidFraction", n)
-        best = None   # (phi, cell) over the bed's cells of areas 2-5
-        for c in range(n):
-            if not (areas[1] <= zc[c] < min(areas[-1], zBed)) or hu[c] <= 0:
+        phi = {c: hu[c] / 100 / (af[c] + hu[c] / 100) for c in inBed if hu[c] > 0}
+        j = sample_at(t)
+        best = None   # the section with the most filled cell: (phi, cell, section, rise, hit)
+        for s in range(3):
+            cells = [c for c in phi if section_of(zc[c]) == s]
+            if not cells:
                 continue
-            phi = hu[c] / 100 / (af[c] + hu[c] / 100)
-            if best is None or phi > best[0]:
-                best = (phi, c)
+            c = max(cells, key=lambda cc: phi[cc])
+            relRise = dp[s][j] / clean[s] - 1 if clean[s] > 0 else float("nan")
+            hit = phi[c] >= fill and hu[c] >= prev[c] and relRise >= rise and rising(s, t)
+            if best is None or hit > best[4] or (hit == best[4] and phi[c] > best[0]):
+                best = (phi[c], c, s, relRise, hit)
+        outside = [c for c in phi if section_of(zc[c]) is None and phi[c] >= fill]
+        if outside and unmeasured is None:
+            c = max(outside, key=lambda cc: phi[cc])
+            unmeasured = (t, zc[c], phi[c])
+        prev = hu
         if best is None:
             table.append((t, "", "", 0.0, "", "", 0))
             continue
-        phi, c = best
-        z = zc[c]
-        area = next(k for k in range(1, 6) if areas[k - 1] <= z < areas[k])
-        s = section_of(z)
-        if s is None:
-            relRise = float("nan")
-        else:
-            i = min(range(len(tp)), key=lambda j: abs(tp[j] - t))
-            relRise = dp[s][i] / clean[s] - 1 if clean[s] > 0 else float("nan")
-        accumulating = hu[c] >= prev.get(c, 0.0)
-        hit = (phi >= fill and accumulating and s is not None and relRise >= rise and rising(s, t))
-        prev = {cc: hu[cc] for cc in range(n)}
-        table.append((t, area, z, phi, f"P{s + 1}" if s is not None else "", relRise, int(hit)))
+        ph, c, s, relRise, hit = best
+        area = next(k for k in range(1, 6) if areas[k - 1] <= zc[c] < areas[k])
+        table.append((t, area, zc[c], ph, f"P{s + 1}", relRise, int(hit)))
         if hit and onset is None:
-            onset = (t, area, z, phi, s, relRise)
+            onset = (t, area, zc[c], ph, s, relRise)
 
     if out is None:
         out = pp / "blockage.csv"
@@ -191,19 +220,23 @@ def detect(case, fill=0.05, rise=0.10, baseline=None, out=None):
     pred = predictions(g, alumina_porosity(case)) if "dFine" in g and "dAlu" in g else {}
     name = env.get("CASE", case.name)
     print(f"=== blockage detector: {name} ({len(table)} written times up to t = {tEnd:g} s) ===")
-    print(f"criteria: pore fill >= {fill:g} in a cell of areas 2-5, still accumulating, and its section's"
-          f" pressure drop >= {100 * rise:g} % above the clean bed (first {baseline:g} s) and rising")
+    print(f"criteria: pore fill >= {fill:g} in a cell of a tapped section, still accumulating, and that section's"
+          f" pressure drop >= {100 * rise:g} % above the clean bed (t {baseline / 2:g}-{baseline:g} s) and rising")
     if onset:
         t, area, z, phi, s, r = onset
         print(f"VERDICT: blockage starts at t = {t:g} s in area {area} (cell at z = {z:.4f} m): "
               f"fines fill {100 * phi:.1f} % of its pores, P{s + 1} is {100 * r:+.1f} % above the clean bed")
     else:
         peak = max(table, key=lambda r: r[3]) if table else None
-        rises = [(100 * (max(v for tt, v in zip(tp, dp[k]) if tt > tp[1] + baseline) / clean[k] - 1)
-                  if clean[k] > 0 and tEnd > tp[1] + baseline else float("nan")) for k in range(3)]
+        after = [j for j in range(len(tp)) if tp[j] > baseline]
+        rises = [(100 * (max(dp[k][j] for j in after) / clean[k] - 1) if clean[k] > 0 and after else float("nan"))
+                 for k in range(3)]
         print("VERDICT: no blockage: " + (f"the most filled cell reached a pore fill of {100 * peak[3]:.2f} % "
               f"(area {peak[1]}, t = {peak[0]:g} s); " if peak and peak[3] > 0 else "no fines in the bed's areas 2-5; ")
               + "largest pressure rises P1/P2/P3: " + " / ".join(f"{r:+.1f} %" for r in rises))
+    if unmeasured:
+        print(f"not measured: from t = {unmeasured[0]:g} s a cell at z = {unmeasured[1]:.4f} m outside the tapped "
+              f"sections holds fines filling {100 * unmeasured[2]:.1f} % of its pores (no section pressure there)")
     if pred:
         print("predictions (not the verdict): " + "; ".join(
             f"{k} {v:.4g}" if isinstance(v, float) else f"{k}: {v}" for k, v in pred.items()))

@@ -71,6 +71,13 @@ MODES = {
     "smoke": dict(bedTop=0.090, free=0.01, nBox=8, rateFactor=10.0, inject=0.003, end=0.003,
                   cfdDt=2e-4, nIn=4, nR=2, nPer=10,
                   write=0.003),
+    # the study's scale: the whole column, 30 s of injection at the study's
+    # count rate, its CFD step, cells of 4.17 mm (the study's polar grid:
+    # 3.9 mm high, 4.2 mm radially); BEDFLOW_END_TIME=T stops at T (the
+    # short stretch that measures the throughput, docs/cluster.md)
+    "full": dict(bedTop=Z_COL_TOP, free=0.02, nBox=24, rateFactor=1.0, inject=30.0, end=30.0,
+                 cfdDt=1e-4, nIn=8, nR=4, nPer=24,
+                 write=0.5),
 }
 # model A's alumina (2.6 mm) is ten times as many beads per volume as
 # model B's: its smoke bed is thinner (the pour's cost)
@@ -308,6 +315,16 @@ def setup(case, mode, mesh="box"):
                  f"Cases: {', '.join(CASES)}; modes: {', '.join(MODES)}")
     c, m = CASES[case], dict(MODES[mode])
     m["Kf"], m["demDt"] = fines_contact(c, m["cfdDt"])
+    stretch = os.environ.get("BEDFLOW_END_TIME")
+    if stretch:
+        try:
+            m["end"] = float(stretch)
+            if not 0 < m["end"]:
+                raise ValueError
+        except ValueError:
+            sys.exit(f"packedbed.py setup: BEDFLOW_END_TIME '{stretch}' is not allowed: a time > 0 [s]")
+        m["inject"] = min(m["inject"], m["end"])
+        m["write"] = min(m["write"], m["end"])
     top, areas, taps = mode_geometry(mode, c["model"])
     zTop = top + m["free"]
     bm, dxMesh, nzMesh = box_mesh(zTop, m["nBox"])
@@ -367,6 +384,8 @@ def setup(case, mode, mesh="box"):
     env = {"CASE": case, "MODE": mode, "AREAS": v["areas"], "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
     print(f"=== {case} ({mode} mode): what differs from the study (spec section 2) ===")
+    if stretch:
+        print(f"- BEDFLOW_END_TIME: the run stops at t = {m['end']:g} s (a stretch of the {mode} mode)")
     if mode != "full":
         print(f"- column shortened: alumina bed top at z = {top:.4g} m (study: {Z_COL_TOP}), "
               f"{m['free']} m of empty freeboard above it; heights up to z = 0.197 are the study's,")
@@ -377,9 +396,12 @@ def setup(case, mode, mesh="box"):
     if mode == "quick":
         print(f"- fines released just below the alumina (z {v['feedZ0']:.4g}-{v['feedZ1']:.4g}, at rest), not with"
               f" the gas at the inlet: they would need about 1 s to cross the bed below it")
-    print(f"- fines: {c['count30'] / 30:.1f} /s in the study, here x{m['rateFactor']:g} = {rate:.1f} /s "
-          f"for {m['inject']} s ({rate * m['inject']:.0f} fines, i.e. the study's first "
-          f"{rate * m['inject'] / (c['count30'] / 30):.2f} s of injection delivered faster);")
+    if m["rateFactor"] != 1:
+        print(f"- fines: {c['count30'] / 30:.1f} /s in the study, here x{m['rateFactor']:g} = {rate:.1f} /s "
+              f"for {m['inject']} s ({rate * m['inject']:.0f} fines, i.e. the study's first "
+              f"{rate * m['inject'] / (c['count30'] / 30):.2f} s of injection delivered faster);")
+    else:
+        print(f"- fines: the study's {rate:.1f} /s for {m['inject']:g} s ({rate * m['inject']:.0f} fines);")
     print(f"  mass flux at the study's count rate with density {c['rhod']:g}: "
           f"{c['count30'] / 30 * mf / (math.pi * R_IN ** 2):.4f} kg/(m2 s) over the 0.040 inlet (text: 0.064)")
     print(f"- DEM: fines spring K = {m['Kf']:g} N/m (deck: {c['Kdeck']:g}) with dt = {m['demDt']:g} s (deck: 1e-5, "

@@ -33,7 +33,14 @@ double ErgunDrag::beta(const DragInput& in) const
 
 double WenYuDrag::beta(const DragInput& in) const
 {
-    return dilute(in) * std::pow(in.voidFraction, -exponent_);
+    // Gidaspow (1994), eq. 5.79 with 5.81: C_D at the superficial slip
+    // Reynolds number alpha_f Re (not at the interstitial Re)
+    if (in.slipSpeed <= 0.0) {
+        return 0.0;
+    }
+    const double af = in.voidFraction;
+    return 0.75 * schillerNaumannCd(af * particleReynolds(in)) * in.gasDensity * in.slipSpeed
+         / in.diameter * std::pow(af, -exponent_);
 }
 
 double GidaspowDrag::beta(const DragInput& in) const
