@@ -99,4 +99,11 @@ c=$(new cfdStep0.95ResponseTime)
 edit "$c" system/controlDict 's/^deltaT .*/deltaT 3.69e-3;/'
 accurate cfdStep0.95ResponseTime
 
+# ... and at 2x it (778 DEM steps) with the beads released at rest: refused
+# at the first coupling step (the drag laws' zero-slip limit gives the
+# response time of particles at rest)
+c=$(new cfdStep2xResponseTimeAtRest)
+edit "$c" system/controlDict 's/^deltaT .*/deltaT 7.78e-3;/'
+refused cfdStep2xResponseTimeAtRest "Advisor (responseTime): the CFD step 0.00778 s is"
+
 [ $fails -eq 0 ]

@@ -38,3 +38,19 @@ foreach(c case1 case2 case3 case4 case5)
              COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/fullstretch.sh ${c} ${CASE_WORK}/packedBed/${c}-full 0.01)
     set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES LABELS "full" TIMEOUT 36000)
 endforeach()
+
+# Opt-in (label full): cases 1-3 in quick mode and the study's ordering of
+# them (packedbed.py ordering: held in area 2 case3 > case1 > case2, carried
+# above area 2 case2 >= 3 x case1 and smallest in case3). Case 1's quick bed
+# is about 100,000 alumina beads: hours on 2 cores (docs/results.md)
+foreach(c case1 case2 case3)
+    add_test(NAME case.packedBed.${c}.quick
+             COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/tutorial.sh tutorials/packedBed/${c} ${CASE_WORK}/packedBed/${c}-quick)
+    set_tests_properties(case.packedBed.${c}.quick PROPERTIES LABELS "full" TIMEOUT 36000
+                         FIXTURES_SETUP packedBed_${c}_quick)
+endforeach()
+add_test(NAME case.packedBed.ordering
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/../../tutorials/packedBed/packedbed.py ordering
+                 ${CASE_WORK}/packedBed/case1-quick ${CASE_WORK}/packedBed/case2-quick ${CASE_WORK}/packedBed/case3-quick)
+set_tests_properties(case.packedBed.ordering PROPERTIES LABELS "full" TIMEOUT 60
+                     FIXTURES_REQUIRED "packedBed_case1_quick;packedBed_case2_quick;packedBed_case3_quick")

@@ -128,6 +128,23 @@ TEST(DenseDragLaws, DiFeliceSingleSphereIsDallavalle)
     EXPECT_NEAR(laws().create("DiFelice")->forceMagnitude(in) / expected, 1.0, 1e-9);
 }
 
+TEST(DragLaws, BetaAtZeroSlipIsTheLimitOfVanishingSlip)
+{
+    // beta stays finite as the slip vanishes (the force beta V U goes to 0);
+    // the advisor's response time m_p / C_p of particles at rest needs it
+    for (const std::string& name : laws().names()) {
+        const auto law = laws().create(name);
+        for (double af : {0.4, 0.7, 0.9, 1.0}) {
+            const double zero = law->beta(DragInput{af, 0.0, 5e-4, rho, mu});
+            const double tiny = law->beta(DragInput{af, 1e-9, 5e-4, rho, mu});
+            if (af < 1.0) {   // (Ergun's beta is 0 without particles)
+                EXPECT_GT(zero, 0.0) << name << " at alpha_f " << af;
+            }
+            EXPECT_NEAR(zero, tiny, 1e-4 * tiny + 1e-3) << name << " at alpha_f " << af;  // beta ~ 1e2-1e5
+        }
+    }
+}
+
 TEST(DragLaws, WenYuTakesTheDragCoefficientAtTheSuperficialReynoldsNumber)
 {
     // Gidaspow (1994): beta = (3/4) C_D(alpha_f Re) rho_f |U| / d_p * alpha_f^-2.65,

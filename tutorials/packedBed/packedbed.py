@@ -17,6 +17,8 @@
   packedbed.py check                 mass balance and CSV headers (exit 1 if wrong)
   packedbed.py fractions CASEDIR...  share of the injected fines held in area 2
                                      and carried above it, per case
+  packedbed.py ordering CASEDIR...   the study's ordering of cases 1-3 on those
+                                     shares (exit 1 if a check fails)
 
 Geometry (z up, origin at the bottom of the diffuser): conical diffuser
 0.040 -> 0.100 over 0.05196 filled with 12 mm beads, column of 0.100.
@@ -760,6 +762,37 @@ def fractions(dirs):
     return out
 
 
+def ordering(dirs):
+    """The study's qualitative ordering (issue 6) on finished runs of cases
+    1, 2 and 3 (in any order; their setup.env names them): the share of the
+    injected fines held in area 2 orders case 3 > case 1 > case 2; the share
+    carried above area 2 is at least 3 times larger in case 2 than in case 1
+    and smallest in case 3. Prints each check; returns the number failed
+    (a missing case fails the checks that need it)."""
+    got = {}
+    for d in dirs:
+        name = read_env(pathlib.Path(d).resolve()).get("CASE")
+        (_, f2, above), = fractions([d])
+        got[name] = (f2, above)
+    checks = [
+        ("area 2: case3 > case1", ("case3", "case1"), lambda a, b: a[0] > b[0]),
+        ("area 2: case1 > case2", ("case1", "case2"), lambda a, b: a[0] > b[0]),
+        ("above area 2: case2 >= 3 x case1", ("case2", "case1"), lambda a, b: a[1] >= 3 * b[1] and a[1] > 0),
+        ("above area 2: case3 smallest", ("case3", "case1"), lambda a, b: a[1] < b[1] and a[1] < got.get("case2", (0, 1))[1]),
+    ]
+    failed = 0
+    for label, (x, y), test in checks:
+        if x not in got or y not in got:
+            print(f"ordering: {label}: MISSING ({', '.join(c for c in (x, y) if c not in got)} not given)")
+            failed += 1
+            continue
+        ok = test(got[x], got[y])
+        print(f"ordering: {label}: {'ok' if ok else 'FAIL'} ({x}: {100 * got[x][0]:.2f} % / {100 * got[x][1]:.2f} %, "
+              f"{y}: {100 * got[y][0]:.2f} % / {100 * got[y][1]:.2f} %; held in area 2 / carried above)")
+        failed += 0 if ok else 1
+    return failed
+
+
 if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
     if cmd == "setup":
@@ -774,6 +807,8 @@ if __name__ == "__main__":
         plots()
     elif cmd == "fractions":
         fractions(sys.argv[2:])
+    elif cmd == "ordering":
+        sys.exit(1 if ordering(sys.argv[2:]) else 0)
     elif cmd == "check":
         sys.exit(check())
     else:

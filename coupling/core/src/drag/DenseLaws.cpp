@@ -24,7 +24,9 @@ double GidaspowBlendedDrag::beta(const DragInput& in) const
 double DiFeliceDrag::beta(const DragInput& in) const
 {
     if (in.slipSpeed <= 0.0) {
-        return 0.0;  // |U| beta -> 0: F = 0 at zero slip
+        // the creeping limit: C_D -> 4.8^2 / Re_s, chi -> 3.7
+        return 0.75 * 4.8 * 4.8 * in.gasViscosity / (in.voidFraction * in.diameter * in.diameter)
+             * std::pow(in.voidFraction, 2.0 - 3.7);
     }
     const double re = superficialReynolds(in);
     const double cd = std::pow(0.63 + 4.8 / std::sqrt(re), 2);

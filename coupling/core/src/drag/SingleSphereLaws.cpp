@@ -5,12 +5,13 @@
 namespace bedflow::coupling {
 
 namespace {
-//- (3/4) C_D rho_f |U| / d_p, the dilute-limit beta; 0 at zero slip, where
-//  the Stokes limit of C_D |U| is finite and the product vanishes
+//- (3/4) C_D rho_f |U| / d_p, the dilute-limit beta; at zero slip its
+//  Stokes limit 18 mu / d^2 (C_D Re -> 24): the force beta V U vanishes
+//  there, beta does not, and the advisor's response time m_p / C_p needs it
 double dilute(const DragInput& in)
 {
     if (in.slipSpeed <= 0.0) {
-        return 0.0;
+        return 18.0 * in.gasViscosity / (in.diameter * in.diameter);
     }
     return 0.75 * schillerNaumannCd(particleReynolds(in)) * in.gasDensity
          * in.slipSpeed / in.diameter;
@@ -35,10 +36,10 @@ double WenYuDrag::beta(const DragInput& in) const
 {
     // Gidaspow (1994), eq. 5.79 with 5.81: C_D at the superficial slip
     // Reynolds number alpha_f Re (not at the interstitial Re)
-    if (in.slipSpeed <= 0.0) {
-        return 0.0;
-    }
     const double af = in.voidFraction;
+    if (in.slipSpeed <= 0.0) {   // the Stokes limit, C_D alpha_f Re -> 24
+        return 18.0 * in.gasViscosity / (af * in.diameter * in.diameter) * std::pow(af, -exponent_);
+    }
     return 0.75 * schillerNaumannCd(af * particleReynolds(in)) * in.gasDensity * in.slipSpeed
          / in.diameter * std::pow(af, -exponent_);
 }
