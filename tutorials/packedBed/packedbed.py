@@ -74,10 +74,12 @@ MODES = {
                   cfdDt=2e-4, nIn=4, nR=2, nPer=10,
                   write=0.003),
     # the study's scale: the whole column, 30 s of injection at the study's
-    # count rate, its CFD step, cells of 4.17 mm (the study's polar grid:
-    # 3.9 mm high, 4.2 mm radially); BEDFLOW_END_TIME=T stops at T (the
-    # short stretch that measures the throughput, docs/cluster.md)
-    "full": dict(bedTop=Z_COL_TOP, free=0.02, nBox=24, rateFactor=1.0, inject=30.0, end=30.0,
+    # count rate, its CFD step; cells of 10 mm as in the quick mode (the
+    # study's polar grid has 3.9 mm x 4.2 mm, but at 4.17 mm the divided
+    # model puts more than a cell's volume of a 12 mm diffuser bead into one
+    # cell, alpha_f -0.82: that needs the exact spreading model, issue 5);
+    # BEDFLOW_END_TIME=T stops at T (the stretch of docs/cluster.md)
+    "full": dict(bedTop=Z_COL_TOP, free=0.02, nBox=10, rateFactor=1.0, inject=30.0, end=30.0,
                  cfdDt=1e-4, nIn=8, nR=4, nPer=24,
                  write=0.5),
 }
