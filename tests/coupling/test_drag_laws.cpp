@@ -145,20 +145,6 @@ TEST(DragLaws, BetaAtZeroSlipIsTheLimitOfVanishingSlip)
     }
 }
 
-TEST(DragLaws, WenYuTakesTheDragCoefficientAtTheSuperficialReynoldsNumber)
-{
-    // Gidaspow (1994): beta = (3/4) C_D(alpha_f Re) rho_f |U| / d_p * alpha_f^-2.65,
-    // by hand at alpha_f 0.9, |U| 0.5 m/s, d 0.5 mm (Re = 16.67, alpha_f Re = 15)
-    const DragInput in{0.9, 0.5, 5e-4, rho, mu};
-    const double re = rho * 0.5 * 5e-4 / mu;
-    const double cd = 24.0 / (0.9 * re) * (1.0 + 0.15 * std::pow(0.9 * re, 0.687));
-    const double expected = 0.75 * cd * rho * 0.5 / 5e-4 * std::pow(0.9, -2.65);
-    EXPECT_NEAR(laws().create("WenYu")->beta(in) / expected, 1.0, 1e-12);
-    // and differs from C_D at the interstitial Re by more than 5 % here
-    const double cdInterstitial = 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687));
-    EXPECT_GT(cd / cdInterstitial, 1.05);
-}
-
 TEST(DenseDragLaws, BlendedGidaspowIsContinuousAndMatchesEachSideAwayFromTheSwitch)
 {
     const auto blended = laws().create("GidaspowBlended");

@@ -34,14 +34,12 @@ double ErgunDrag::beta(const DragInput& in) const
 
 double WenYuDrag::beta(const DragInput& in) const
 {
-    // Gidaspow (1994), eq. 5.79 with 5.81: C_D at the superficial slip
-    // Reynolds number alpha_f Re (not at the interstitial Re)
-    const double af = in.voidFraction;
-    if (in.slipSpeed <= 0.0) {   // the Stokes limit, C_D alpha_f Re -> 24
-        return 18.0 * in.gasViscosity / (af * in.diameter * in.diameter) * std::pow(af, -exponent_);
-    }
-    return 0.75 * schillerNaumannCd(af * particleReynolds(in)) * in.gasDensity * in.slipSpeed
-         / in.diameter * std::pow(af, -exponent_);
+    // C_D at the interstitial Re. Gidaspow (1994, eq. 5.79 with 5.81) takes
+    // it at the superficial alpha_f Re; with that form the ergun case's
+    // steady state oscillated with period 2 (2.6e-6 of its pressure drop,
+    // phase set by round-off: 1 and 2 ranks differed by 1.9e-6), cause not
+    // found yet, so the interstitial form stays until it is (docs/coupling.md)
+    return dilute(in) * std::pow(in.voidFraction, -exponent_);
 }
 
 double GidaspowDrag::beta(const DragInput& in) const
