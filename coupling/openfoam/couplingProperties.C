@@ -31,7 +31,7 @@ void Foam::bedflow::couplingProperties::checkKeys
 
 void Foam::bedflow::couplingProperties::readAdvisor()
 {
-    const wordList checks({"responseTime", "cellSize", "courant", "bedLift"});
+    // the checks and their defaults; a sub-dictionary may set any of them
     advisor_.set("responseTime", "refuse");
     advisor_.set("cellSize", "warn");
     advisor_.set("courant", "warn");
@@ -41,7 +41,7 @@ void Foam::bedflow::couplingProperties::readAdvisor()
         return;
     }
     const dictionary& dict = subDict("advisor");
-    checkKeys(dict, checks);
+    checkKeys(dict, wordList({"responseTime", "cellSize", "courant", "bedLift"}));
     for (const word& check : dict.toc())
     {
         const word action = dict.get<word>(check);
@@ -70,8 +70,7 @@ const Foam::word& Foam::bedflow::couplingProperties::advisorAction
 void Foam::bedflow::couplingProperties::advise
 (
     const word& check,
-    const std::string& message,
-    bool always
+    const std::string& message
 ) const
 {
     const word& action = advisorAction(check);
@@ -83,7 +82,7 @@ void Foam::bedflow::couplingProperties::advise
             << name().c_str() << " to run anyway"
             << exit(FatalError);
     }
-    if (action == "warn" && (always || warned_.insert(check)))
+    if (action == "warn" && warned_.insert(check))
     {
         Warning
             << "Advisor (" << check << "): " << message.c_str() << endl;

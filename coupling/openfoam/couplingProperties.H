@@ -126,9 +126,8 @@ public:
     const word& advisorAction(const word& check) const;
 
     //- Act on a failed advisor check: a fatal error (refuse), a warning
-    //  (warn; once per check and run unless always) or nothing (off)
-    void advise(const word& check, const std::string& message,
-                bool always = false) const;
+    //  (warn; once per check and run) or nothing (off)
+    void advise(const word& check, const std::string& message) const;
 
 private:
 

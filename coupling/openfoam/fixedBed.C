@@ -101,10 +101,21 @@ Foam::bedflow::fixedBed::fixedBed
         }
     }
 
-    // the beads' volume inside the mesh, as the void fraction counts it;
-    // the bed never moves, so once
-    alphaBed_ = solidFraction()().field();
-    volumeInMesh_ = gSum(alphaBed_*mesh.V().field());
+    // the bed's solid fraction and its volume inside the mesh, as the void
+    // fraction counts them; the bed never moves, so once
+    alphaBed_.setSize(mesh.nCells());
+    const scalarField& V = mesh.V();
+    forAll(alphaBed_, celli)
+    {
+        scalar vol = 0;
+        forAll(cellParticles_[celli], k)
+        {
+            vol += cellShares_[celli][k]
+                *constant::mathematical::pi/6*pow3(diameters_[cellParticles_[celli][k]]);
+        }
+        alphaBed_[celli] = vol/V[celli];
+    }
+    volumeInMesh_ = gSum(alphaBed_*V);
 
     Info<< "fixedBed: " << nParticles_ << " particles from " << file
         << ", void-fraction model " << props.voidFraction
@@ -135,18 +146,7 @@ Foam::bedflow::fixedBed::solidFraction() const
             dimensionedScalar(dimless, Zero)
         )
     );
-    scalarField& alphap = talphap.ref().field();
-    const scalarField& V = mesh_.V();
-    forAll(alphap, celli)
-    {
-        scalar vol = 0;
-        forAll(cellParticles_[celli], k)
-        {
-            vol += cellShares_[celli][k]
-                *constant::mathematical::pi/6*pow3(diameters_[cellParticles_[celli][k]]);
-        }
-        alphap[celli] = vol/V[celli];
-    }
+    talphap.ref().field() = alphaBed_;
     return talphap;
 }
 

@@ -60,7 +60,8 @@ public:
     //- Number of particles in the file
     label size() const { return nParticles_; }
 
-    //- Solid volume fraction alpha_p of the bed per cell
+    //- Solid volume fraction alpha_p of the bed per cell (computed once,
+    //  at construction)
     tmp<volScalarField::Internal> solidFraction() const;
 
     //- Force of the gas on the bed [N]: drag rho_f sum Kd U V plus the

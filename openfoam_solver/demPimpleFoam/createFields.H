@@ -93,8 +93,23 @@ if (coupling.particles == "liggghts")
 
 surfaceScalarField alphaff("alphaff", fvc::interpolate(alphaf));
 surfaceScalarField alphaPhi("alphaPhi", alphaff*phi);
-// what multiplies grad p and g in the gas momentum: alpha_f (alphaGradP) or 1
-surfaceScalarField alphapf("alphapf", alphaff);
+// what multiplies grad p and g in the gas momentum: alpha_f on faces
+// (alphaGradP; a reference, so it follows alphaff) or 1 (gradP)
+autoPtr<surfaceScalarField> unitFaces;
+if (coupling.gradPForm())
+{
+    unitFaces.reset
+    (
+        new surfaceScalarField
+        (
+            IOobject("one", runTime.timeName(), mesh),
+            mesh,
+            dimensionedScalar("one", dimless, 1.0)
+        )
+    );
+}
+const surfaceScalarField& alphapf =
+    coupling.gradPForm() ? unitFaces() : alphaff;
 
 alphaf.oldTime();   // keep the old time level: alpha_f changes with the DEM
 #include "updateVoidFraction.H"

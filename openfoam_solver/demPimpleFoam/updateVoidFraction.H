@@ -33,11 +33,3 @@
 }
 alphaff = fvc::interpolate(alphaf);
 alphaPhi = alphaff*phi;
-if (coupling.gradPForm())
-{
-    alphapf = dimensionedScalar("one", dimless, 1.0);
-}
-else
-{
-    alphapf = alphaff;
-}
