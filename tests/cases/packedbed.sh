@@ -22,12 +22,11 @@ last=$(ls -d [0-9]* | sort -g | tail -1)
 for f in holdUp holdUpMean voidFraction p U; do
     [ -f "$last/$f" ] || { echo "FAIL: no field $f in the last time folder $last"; exit 1; }
 done
-/usr/bin/python3 - <<'PY'
+/usr/bin/python3 - "$here/../../tutorials/packedBed" <<'PY'
 import csv, math, pathlib, sys
-g = {}
-for name in ("bed.in", "geometry.in"):
-    g.update({w[1]: float(w[3]) for w in (l.split() for l in pathlib.Path(name).read_text().splitlines())
-              if len(w) == 4 and w[0] == "variable" and w[2] == "equal"})
+sys.path.insert(0, sys.argv[1])
+from packedbed import dem_variables
+g = dem_variables(pathlib.Path("."))
 rows = list(csv.DictReader(open("postProcessing/fines.csv")))
 t, injected = float(rows[-1]["time"]), int(rows[-1]["injected"])
 expected = math.floor(g["fineRate"] * min(t, g["injectStop"]) + 1e-9)

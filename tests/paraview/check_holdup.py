@@ -27,6 +27,9 @@ from paraview.simple import (OpenFOAMReader, IntegrateVariables, Clip, GetActive
                              ColorBy, GetColorTransferFunction, Render, SaveScreenshot, Slice, Hide,
                              ResetCamera, GetAnimationScene)
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tutorials" / "packedBed"))
+from packedbed import dem_variables, read_env  # noqa: E402
+
 case = pathlib.Path(sys.argv[1]).resolve()
 png = pathlib.Path(sys.argv[2]).resolve()
 foam = next(case.glob("*.foam"), None)
@@ -60,11 +63,7 @@ def integral(source, name):
     return arr.GetValue(0) if arr is not None else 0.0
 
 
-g = {}
-for n in ("bed.in", "geometry.in"):
-    for w in (l.split() for l in (case / n).read_text().splitlines()):
-        if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
-            g[w[1]] = float(w[3])
+g = dem_variables(case)
 vFine = math.pi / 6 * g["dFine"] ** 3
 rows = list(csv.DictReader((case / "postProcessing" / "fines.csv").open()))
 row = min(rows, key=lambda r: abs(float(r["time"]) - t))
@@ -78,7 +77,7 @@ if not rel <= 1e-6:
     print("FAIL: the holdUp field does not hold the fines' volume")
     ok = False
 
-env = {k: v.strip('"') for k, v in (l.split("=", 1) for l in (case / "setup.env").read_text().splitlines() if "=" in l)}
+env = read_env(case)
 areas = [float(z) for z in env["AREAS"].split()]
 hold = list(csv.DictReader((case / "postProcessing" / "holdUp.csv").open()))
 hrow = min(hold, key=lambda r: abs(float(r["time"]) - t))

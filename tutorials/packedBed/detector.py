@@ -39,27 +39,12 @@ when the case's outputs are missing. Python 3 standard library only.
 """
 import argparse
 import csv
-import math
 import pathlib
 import re
 import sys
 
-
-def read_env(folder):
-    lines = (folder / "setup.env").read_text().splitlines()
-    return {k: v.strip('"') for k, v in (l.split("=", 1) for l in lines if "=" in l)}
-
-
-def dem_variables(folder):
-    g = {}
-    for name in ("bed.in", "geometry.in"):
-        p = folder / name
-        if not p.is_file():
-            continue
-        for w in (l.split() for l in p.read_text().splitlines()):
-            if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
-                g[w[1]] = float(w[3])
-    return g
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from packedbed import read_env, dem_variables  # noqa: E402
 
 
 def read_internal_field(path, n=None):
@@ -126,7 +111,7 @@ def detect(case, fill=0.05, rise=0.10, baseline=None, out=None):
         print("detector: missing " + ", ".join(str(m) for m in missing), file=sys.stderr)
         return None
     env = read_env(case)
-    g = dem_variables(case)
+    g = dem_variables(case, [n for n in ("bed.in", "geometry.in") if (case / n).is_file()])
     areas = [float(z) for z in env["AREAS"].split()]
     taps = [float(z) for z in env["TAPS"].split()]
     zc = read_internal_field(case / "0" / "Cz")

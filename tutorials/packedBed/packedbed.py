@@ -137,6 +137,12 @@ def feed_region(mode, belowAlumina):
 IMPACT = 3.0   # the advisor's impact speed of the fines [m/s]: their terminal speed, rounded up
 
 
+def contact_time(mstar, K, e=0.5):
+    """Duration [s] of a linear spring-dashpot contact (voigt) of reduced
+    mass mstar [kg], spring K [N/m] and restitution e."""
+    return math.pi * math.sqrt(mstar / K) * math.sqrt(1 + (math.log(e) / math.pi) ** 2)
+
+
 def fines_contact(c, cfdDt, v=IMPACT, overlap=0.05, steps=21, e=0.5):
     """The fines' spring K [N/m] and DEM step [s]: the K that gives a peak
     overlap of 5 % of d at the impact speed against a fixed partner (reduced
@@ -147,7 +153,7 @@ def fines_contact(c, cfdDt, v=IMPACT, overlap=0.05, steps=21, e=0.5):
     K = m * v * v / (overlap * c["d"]) ** 2
     scale = 10 ** math.floor(math.log10(K) - 1)
     K = math.ceil(K / scale) * scale
-    tc = math.pi * math.sqrt(m / 2 / K) * math.sqrt(1 + (math.log(e) / math.pi) ** 2)
+    tc = contact_time(m / 2, K, e)
     n = 20 * math.ceil(cfdDt / (tc / steps) / 20 - 1e-9)
     return float(K), cfdDt / n
 
@@ -157,7 +163,7 @@ def alumina_pour_step(c, K=4000.0, e=0.5, steps=21):
     contact (voigt, K, e; reduced mass m/2) resolved in `steps` steps, at
     most 1.2e-5 s; two significant digits, rounded down."""
     mstar = sphere_mass(c["D"], c["rhoD"]) / 2
-    tc = math.pi * math.sqrt(mstar / K) * math.sqrt(1 + (math.log(e) / math.pi) ** 2)
+    tc = contact_time(mstar, K, e)
     dt = min(1.2e-5, tc / steps)
     scale = 10 ** math.floor(math.log10(dt) - 1)
     return math.floor(dt / scale) * scale
@@ -424,10 +430,11 @@ def read_env(folder):
     return {k: v.strip('"') for k, v in (l.split("=", 1) for l in lines if "=" in l)}
 
 
-def dem_variables(folder):
-    """The equal-style LIGGGHTS variables of bed.in and geometry.in."""
+def dem_variables(folder, names=("bed.in", "geometry.in")):
+    """The equal-style LIGGGHTS variables of the files names (default bed.in
+    and geometry.in) in folder."""
     g = {}
-    for name in ("bed.in", "geometry.in"):
+    for name in names:
         for w in (l.split() for l in (folder / name).read_text().splitlines()):
             if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
                 g[w[1]] = float(w[3])

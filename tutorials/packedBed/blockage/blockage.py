@@ -35,7 +35,9 @@ import sys
 here = pathlib.Path(__file__).resolve().parent
 root = pathlib.Path(os.environ["BEDFLOW_DIR"]) if "BEDFLOW_DIR" in os.environ else here.parents[2]
 sys.path.insert(0, str(root / "bin" / "tools"))
-from caseTemplate import instantiate  # noqa: E402
+sys.path.insert(0, str(root / "tutorials" / "packedBed"))
+from caseTemplate import box_block_mesh, instantiate  # noqa: E402
+from packedbed import contact_time, read_dump, read_of_table  # noqa: E402
 
 HALF, Z_TOP, DX = 0.012, 0.080, 0.004          # box half width, height, cell [m]
 Z_BED0, Z_BED1 = 0.016, 0.046                  # the bed's grid and top [m]
@@ -54,7 +56,7 @@ def contact(d, rho, v=IMPACT, overlap=0.05, steps=21):
     m = rho * math.pi / 6 * d ** 3
     K = 1.2 * m * v * v / (overlap * d) ** 2
     K = float(f"{K:.2g}")
-    tc = math.pi * math.sqrt(m / 2 / K) * math.sqrt(1 + (math.log(0.5) / math.pi) ** 2)
+    tc = contact_time(m / 2, K)
     n = math.ceil(CFD_DT / (tc / steps))
     return K, n
 
@@ -77,10 +79,9 @@ def bed():
     print(f"bed: {n} beads of {D_BED * 1000:g} mm to pour into z {Z_BED0}-{Z_BED1} m")
 
 
-def read_dump(path):
-    rows = [l.split() for l in path.read_text().splitlines()]
-    start = next(i for i, r in enumerate(rows) if r[:2] == ["ITEM:", "ATOMS"]) + 1
-    return [(float(r[2]), float(r[3]), float(r[4]), float(r[5])) for r in rows[start:]]
+def bed_beads():
+    """The poured bed's beads (x, y, z, radius) from bed/bed.dump."""
+    return [b[1:] for b in read_dump(here / "bed" / "bed.dump")]
 
 
 def porosity(beads, z0, z1, samples=40000, seed=3):
@@ -99,7 +100,7 @@ def make(run, ratio, mode="quick"):
     end = END if mode != "smoke" else 0.005
     d = ratio * D_BED
     K, n = contact(d, RHO_FINE)
-    beads = read_dump(here / "bed" / "bed.dump")
+    beads = bed_beads()
     subs = {"@UF@": f"{UF:g}", "@END_TIME@": f"{end:g}", "@CFD_DT@": f"{CFD_DT:g}", "@N_DEM@": str(n),
             "@DEM_DT@": f"{CFD_DT / n:.12g}", "@WRITE@": "0.01" if mode != "smoke" else "0.005", "@SAMPLE@": "1",
             "@TAP0@": f"{TAPS[0]:g}", "@TAP1@": f"{TAPS[1]:g}", "@TAP2@": f"{TAPS[2]:g}", "@TAP3@": f"{TAPS[3]:g}",
@@ -114,21 +115,10 @@ def make(run, ratio, mode="quick"):
     (dst / "in.pour").unlink()
     header = (here / "template" / "system" / "controlDict").read_text().split("application")[0]
     nxy, nz = round(2 * HALF / DX), round(Z_TOP / DX)
-    (dst / "system" / "blockMeshDict").write_text(header.replace("controlDict", "blockMeshDict") + f"""
-// The box: {nxy} x {nxy} x {nz} cubic cells of {DX * 1000:g} mm
-vertices
-(
-    (-{HALF} -{HALF} 0) ({HALF} -{HALF} 0) ({HALF} {HALF} 0) (-{HALF} {HALF} 0)
-    (-{HALF} -{HALF} {Z_TOP}) ({HALF} -{HALF} {Z_TOP}) ({HALF} {HALF} {Z_TOP}) (-{HALF} {HALF} {Z_TOP})
-);
-blocks ( hex (0 1 2 3 4 5 6 7) ({nxy} {nxy} {nz}) simpleGrading (1 1 1) );
-boundary
-(
-    inlet  {{ type patch; faces ((0 3 2 1)); }}
-    outlet {{ type patch; faces ((4 5 6 7)); }}
-    sides  {{ type patch; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }}
-);
-""")
+    (dst / "system" / "blockMeshDict").write_text(box_block_mesh(
+        header.replace("controlDict", "blockMeshDict"), (-HALF, -HALF, 0), (HALF, HALF, Z_TOP), (nxy, nxy, nz),
+        ("inlet", "patch"), ("outlet", "patch"), ("sides", "patch"),
+        f"The box: {nxy} x {nxy} x {nz} cubic cells of {DX * 1000:g} mm"))
     (dst / "constant" / "bed.csv").write_text(
         "x,y,z,d\n" + "".join(f"{x:.10g},{y:.10g},{z:.10g},{2 * r:.10g}\n" for (x, y, z, r) in beads))
     lines = ["LIGGGHTS data file: the frozen bed (blockage.py make)", "", f"{len(beads)} atoms", "3 atom types", "",
@@ -145,10 +135,6 @@ boundary
     (dst / "postProcessing").mkdir(exist_ok=True)
     print(f"{run}: fines {d * 1000:g} mm (d_p/D_p {ratio:g}), K {K:g} N/m, {n} DEM steps of "
           f"{CFD_DT / n:.4g} s per CFD step, {len(beads)} bed beads")
-
-
-def read_of_table(path):
-    return [[float(w) for w in l.split()] for l in path.read_text().splitlines() if l.strip() and not l.startswith("#")]
 
 
 def results(run):
@@ -171,7 +157,7 @@ def results(run):
         out.append(f"{float(key(r, 'time')):.6g},{key(r, 'injectedCount')},{key(r, 'inBedCount')},"
                    f"{key(r, 'escapedCount')},{int(key(r, 'presentCount')) - int(key(r, 'inBedCount'))}")
     (pp / "fines.csv").write_text("\n".join(out) + "\n")
-    beads = read_dump(here / "bed" / "bed.dump")
+    beads = bed_beads()
     eps = porosity(beads, Z_BED0 + D_BED, Z_BED1 - D_BED)
     (dst / "constant" / "porosity.csv").write_text(f"layer,z0,z1,porosity\nalumina,{Z_BED0 + D_BED:g},"
                                                     f"{Z_BED1 - D_BED:g},{eps:.4f}\n")

@@ -23,7 +23,7 @@ import math, os, pathlib, re, sys
 here = pathlib.Path(__file__).resolve().parent
 
 sys.path.insert(0, os.path.join(os.environ.get("BEDFLOW_DIR", str(here.parents[2])), "bin", "tools"))
-from caseTemplate import instantiate  # noqa: E402
+from caseTemplate import box_block_mesh, instantiate  # noqa: E402
 
 RHO_F, MU, G, RHO_P = 1.2, 1.8e-5, 9.81, 1369.0
 N_ACROSS = 3          # cells across the column
@@ -66,21 +66,10 @@ def make(run, d, ratio, law, end_time, void_fraction="centre", smoothing_cells="
     dst = here / "runs" / run
     instantiate(here / "template", dst, subs)
     header = (here / "template" / "system" / "controlDict").read_text().split("application")[0]
-    (dst / "system" / "blockMeshDict").write_text(header.replace("controlDict", "blockMeshDict") + f"""
-// Column of {N_ACROSS} x {N_ACROSS} x {nz} cells of {dx:.6g} m (d_p/dx = {ratio:g})
-vertices
-(
-    (0 0 0) ({width:.10g} 0 0) ({width:.10g} {width:.10g} 0) (0 {width:.10g} 0)
-    (0 0 {height:.10g}) ({width:.10g} 0 {height:.10g}) ({width:.10g} {width:.10g} {height:.10g}) (0 {width:.10g} {height:.10g})
-);
-blocks ( hex (0 1 2 3 4 5 6 7) ({N_ACROSS} {N_ACROSS} {nz}) simpleGrading (1 1 1) );
-boundary
-(
-    bottom {{ type wall;     faces ((0 3 2 1)); }}
-    top    {{ type patch;    faces ((4 5 6 7)); }}
-    sides  {{ type symmetry; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }}
-);
-""".replace("object      controlDict", "object      blockMeshDict"))
+    (dst / "system" / "blockMeshDict").write_text(box_block_mesh(
+        header.replace("controlDict", "blockMeshDict"), (0, 0, 0), (width, width, height), (N_ACROSS, N_ACROSS, nz),
+        ("bottom", "wall"), ("top", "patch"), ("sides", "symmetry"),
+        f"Column of {N_ACROSS} x {N_ACROSS} x {nz} cells of {dx:.6g} m (d_p/dx = {ratio:g})"))
     (dst / "system" / "decomposeParDict").write_text(
         header.replace("controlDict", "decomposeParDict")
         + f"numberOfSubdomains {nprocs};\nmethod simple;\ncoeffs {{ n (1 1 {nprocs}); }}\n")
