@@ -149,3 +149,16 @@ set_tests_properties(case.coupling.extremes PROPERTIES LABELS "case" TIMEOUT 600
 add_test(NAME case.bench.peerParse
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/peer_parse.py ${CASE_WORK}/peerParse)
 set_tests_properties(case.bench.peerParse PROPERTIES LABELS "case" TIMEOUT 60)
+
+# The orifice with gas only (tutorials/orifice/singlePhase, the tutorial's own
+# checks): flow in = flow out, the mesh's prism area, and the steady prism
+# pressure drop against the Borda-Carnot expansion loss at the mesh's own
+# areas; quick mode on 2 ranks (the CI's orifice case), smoke serially
+add_test(NAME case.orifice.singlePhase.quick.np2
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/orifice/singlePhase ${CASE_WORK}/orifice/singlePhase/quick -np 2)
+add_test(NAME case.orifice.singlePhase.smoke
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/orifice/singlePhase ${CASE_WORK}/orifice/singlePhase/smoke --smoke)
+set_tests_properties(case.orifice.singlePhase.quick.np2 PROPERTIES LABELS "case;parallel" TIMEOUT 1200)
+set_tests_properties(case.orifice.singlePhase.smoke PROPERTIES LABELS "case" TIMEOUT 300)

@@ -1,0 +1,282 @@
+#!/usr/bin/python3
+"""Mesh inputs and results of the orifice tutorials with gas (spec section 3).
+
+  orifice.py setup MODE        system/meshParameters, system/runParameters and
+                               constant/triSurface/prism.stl for MODE
+                               (smoke | quick | full); prints what differs
+                               from the study
+  orifice.py results           postProcessing/pressureDrop.csv (time,dp [Pa])
+                               from the surfaceFieldValue outputs, the time to
+                               steady state, the mesh's open areas
+                               (postProcessing/orifice.csv) and the check
+                               against the Borda-Carnot expansion loss
+  orifice.py check             exit 1 if the results fail their checks
+
+Geometry: three spheres of 0.025 m touching in a horizontal equilateral
+triangle, centres at z = 0.035 m; the domain is the vertical prism whose
+cross-section is the triangle of the centres (side 0.025 m, height
+0.070 m). Python 3 standard library only.
+"""
+import csv
+import math
+import pathlib
+import sys
+import xml.etree.ElementTree as ET
+
+here = pathlib.Path.cwd()
+
+SIDE, HEIGHT, Z_CENTRES, R_SPHERE = 0.025, 0.070, 0.035, 0.0125
+RHO, MU = 1.205, 1.822e-5            # air (study's deck)
+U_IN = 1.0                           # updraft at the bottom [m/s]
+G = 9.81
+A_PRISM = math.sqrt(3) / 4 * SIDE ** 2
+# the orifice: the triangle less three 60-degree sectors of the spheres
+A_GAP = A_PRISM - 0.5 * math.pi * R_SPHERE ** 2
+
+MODES = {
+    # base cell [m], refinement level at the spheres and in the orifice
+    # region, end time [s], write interval [s]
+    "smoke": dict(dx=0.001, sphereLevel=1, gapLevel=1, end=0.005, write=0.005),
+    "quick": dict(dx=0.001, sphereLevel=1, gapLevel=1, end=0.1, write=0.05),
+    "full": dict(dx=0.0005, sphereLevel=1, gapLevel=2, end=0.3, write=0.05),
+}
+# The laminar jet through the orifice sways, so the prism pressure drop
+# swings by a few per cent: it is judged on means over windows of
+# STEADY_WINDOW; steady from the first window after which every window's mean
+# stays within STEADY_TOL of the last one's; the steady value is the mean
+# over the last END_WINDOW of the run
+STEADY_WINDOW, STEADY_TOL, END_WINDOW = 0.005, 0.02, 0.02
+
+
+def setup(mode):
+    m = MODES[mode]
+    nx = round(0.027 / m["dx"])
+    ny = round(0.024 / m["dx"])
+    nz = round(HEIGHT / m["dx"])
+    (here / "system" / "meshParameters").write_text(
+        "// written by orifice.py setup %s\n"
+        "nx %d; ny %d; nz %d;\nsphereLevel %d;\ngapLevel %d;\n"
+        % (mode, nx, ny, nz, m["sphereLevel"], m["gapLevel"]))
+    (here / "system" / "runParameters").write_text(
+        "// written by orifice.py setup %s\nendTime %g;\nwriteInterval %g;\n"
+        % (mode, m["end"], m["write"]))
+    write_prism_stl(here / "constant" / "triSurface" / "prism.stl")
+    gapCell = m["dx"] / 2 ** m["gapLevel"]
+    print(f"orifice ({mode}): cells of {m['dx'] * 1e3:g} mm, "
+          f"{m['dx'] / 2 ** m['sphereLevel'] * 1e3:g} mm at the spheres, "
+          f"{gapCell * 1e3:g} mm in the orifice "
+          f"({2 * 0.0019352 / gapCell:.0f} cells across its inscribed circle); "
+          f"{m['end']} s of gas")
+    print("  differs from the study: the mesh is castellated (stair-stepped prism "
+          "sides and spheres, areas below), laminar gas")
+
+
+def write_prism_stl(path):
+    """The prism's side walls and caps beyond the box, a closed surface."""
+    v = [(0.0, 0.0), (SIDE, 0.0), (SIDE / 2, SIDE * math.sqrt(3) / 2)]
+    z0, z1 = -0.01, HEIGHT + 0.01
+    facets = []
+    for i in range(3):
+        (x0, y0), (x1, y1) = v[i], v[(i + 1) % 3]
+        n = (y1 - y0, -(x1 - x0), 0.0)
+        a, b, c, d = (x0, y0, z0), (x1, y1, z0), (x1, y1, z1), (x0, y0, z1)
+        facets += [(n, (a, b, c)), (n, (a, c, d))]
+    facets.append(((0, 0, -1), tuple((x, y, z0) for x, y in reversed(v))))
+    facets.append(((0, 0, 1), tuple((x, y, z1) for x, y in v)))
+    with open(path, "w") as f:
+        f.write("solid sides\n")
+        for n, tri in facets:
+            ln = math.sqrt(sum(c * c for c in n))
+            f.write("  facet normal %g %g %g\n    outer loop\n" % tuple(c / ln for c in n))
+            for p in tri:
+                f.write("      vertex %.9g %.9g %.9g\n" % p)
+            f.write("    endloop\n  endfacet\n")
+        f.write("endsolid sides\n")
+
+
+def read_fo(name, column=1):
+    """Time series of a surfaceFieldValue output (all restarts, in order)."""
+    rows = {}
+    for d in sorted((here / "postProcessing" / name).glob("*"), key=lambda p: float(p.name)):
+        for f in d.glob("*.dat"):
+            for line in f.read_text().splitlines():
+                if line.startswith("#") or not line.strip():
+                    continue
+                cols = line.replace("(", " ").replace(")", " ").split()
+                if len(cols) > 1:
+                    rows[float(cols[0])] = [float(c) for c in cols[1:]]
+    return sorted(rows.items())
+
+
+def window_means(series, width):
+    """(window start, mean dp) over consecutive windows of the given width,
+    from the end of the run backwards (the first, partial one dropped)."""
+    tEnd = series[-1][0]
+    out = []
+    k = 0
+    while tEnd - (k + 1) * width >= series[0][0]:
+        t0, t1 = tEnd - (k + 1) * width, tEnd - k * width
+        vals = [dp for t, dp in series if t0 < t <= t1]
+        if vals:
+            out.append((t0, sum(vals) / len(vals)))
+        k += 1
+    return out[::-1]
+
+
+def steady_time(series):
+    """Start of the first window after which all window means stay within
+    STEADY_TOL of the last window's, or None if only the last one does."""
+    means = window_means(series, STEADY_WINDOW)
+    if len(means) < 2:
+        return None
+    last = means[-1][1]
+    tSteady = None
+    for t0, m in means:
+        if abs(m - last) > STEADY_TOL * abs(last):
+            tSteady = None
+        elif tSteady is None:
+            tSteady = t0
+    return tSteady if tSteady is not None and tSteady < means[-1][0] else None
+
+
+def read_vtp(path):
+    """(area, u_z) of each face of a horizontal sampled plane (VTK XML
+    PolyData, ascii, as the surfaces function object writes it)."""
+    piece = ET.parse(path).getroot().find("PolyData/Piece")
+
+    def array(parent, name=None):
+        for da in parent.iter("DataArray"):
+            if name is None or da.get("Name") == name:
+                return [float(v) for v in da.text.split()]
+        sys.exit(f"orifice.py: no array {name} in {path}")
+    pts = array(piece.find("Points"))
+    conn = [int(v) for v in array(piece.find("Polys"), "connectivity")]
+    offsets = [int(v) for v in array(piece.find("Polys"), "offsets")]
+    U = array(piece.find("CellData"), "U")
+    faces, start = [], 0
+    for k, end in enumerate(offsets):
+        xy = [(pts[3 * i], pts[3 * i + 1]) for i in conn[start:end]]
+        start = end
+        area = 0.5 * abs(sum(x0 * y1 - x1 * y0
+                             for (x0, y0), (x1, y1) in zip(xy, xy[1:] + xy[:1])))
+        faces.append((area, U[3 * k + 2]))
+    return faces
+
+
+def jet_coefficients():
+    """Orifice area, mean velocity and the momentum and energy coefficients
+    M = int u^2 dA / (A w^2), N = int u^3 dA / (A w^3) of the jet in the
+    orifice plane, at the last write time."""
+    planes = sorted((here / "postProcessing" / "gapPlane").glob("*/gap.vtp"),
+                    key=lambda p: float(p.parent.name))
+    if not planes:
+        sys.exit("orifice.py results: no postProcessing/gapPlane/*/gap.vtp")
+    faces = read_vtp(planes[-1])
+    A = sum(a for a, u in faces)
+    w = sum(a * u for a, u in faces) / A
+    M = sum(a * u * u for a, u in faces) / (A * w * w)
+    N = sum(a * u ** 3 for a, u in faces) / (A * w ** 3)
+    return A, w, M, N
+
+
+def results():
+    pin, pout = dict(read_fo("inletP")), dict(read_fo("outletP"))
+    times = sorted(set(pin) & set(pout))
+    if not times:
+        sys.exit("orifice.py results: no inletP/outletP output in postProcessing")
+    # p is kinematic and holds the gas's hydrostatic part: the prism
+    # pressure drop is what the flow adds to rho g H
+    series = [(t, RHO * (pin[t][0] - pout[t][0]) - RHO * G * HEIGHT) for t in times]
+    with open(here / "postProcessing" / "pressureDrop.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time", "dp"])
+        for t, dp in series:
+            w.writerow([f"{t:.8g}", f"{dp:.8g}"])
+
+    qin, qout = read_fo("inletFlow"), read_fo("outletFlow")
+    tEnd = series[-1][0]
+    window = [dp for t, dp in series if t > tEnd - END_WINDOW]
+    dpEnd = sum(window) / len(window)
+    Qin = -qin[-1][1][0]
+    Qout = qout[-1][1][0]
+    aIn = Qin / U_IN
+    aGap, uGap, M, N = jet_coefficients()
+    swing = (max(window) - min(window)) / abs(dpEnd)
+    # The jet leaving the orifice expands to the prism's section: a
+    # momentum balance between the orifice plane (jet of mean speed w,
+    # momentum and energy coefficients M, N) and a mixed-out section
+    # downstream gives the loss (Borda-Carnot for a non-uniform jet,
+    # Idelchik, Handbook of Hydraulic Resistance, ch. 4)
+    #     dp = rho w^2 / 2 (N - 2 M a + a^2),  a = A_orifice / A_prism;
+    # uniform jet: (1 - a)^2. The contraction upstream, the walls' friction
+    # and the mixing left unfinished at the outlet add to it
+    a = aGap / aIn
+    dpExpansion = 0.5 * RHO * uGap ** 2 * (N - 2 * M * a + a * a)
+    dpExact = 0.5 * RHO * (U_IN * A_PRISM / A_GAP) ** 2 * (1 - A_GAP / A_PRISM) ** 2
+    tSteady = steady_time(series)
+    Re = RHO * uGap * 2 * 0.0019352 / MU
+    summary = dict(
+        A_prism_exact=A_PRISM, A_prism_mesh=aIn, A_gap_exact=A_GAP, A_gap_mesh=aGap,
+        Q_in=Qin, Q_out=Qout, dp_end=dpEnd, dp_swing_last=swing,
+        t_steady=tSteady if tSteady is not None else float("nan"),
+        jet_M=M, jet_N=N, dp_expansion=dpExpansion, dp_bordaCarnot_exact=dpExact,
+        Re_gap=Re)
+    with open(here / "postProcessing" / "orifice.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(list(summary))
+        w.writerow([f"{v:.8g}" for v in summary.values()])
+    print(f"orifice: prism area {aIn:.5g} m2 (exact {A_PRISM:.5g}), orifice area "
+          f"{aGap:.5g} m2 (exact {A_GAP:.5g}; open share {aGap / aIn:.4f}, exact "
+          f"{A_GAP / A_PRISM:.4f})")
+    print(f"  flow in {Qin:.6g} m3/s, out {Qout:.6g} m3/s; orifice Reynolds number "
+          f"{Re:.0f} (inscribed diameter)")
+    print(f"  prism pressure drop, mean over the last {END_WINDOW:g} s: {dpEnd:.4g} Pa "
+          f"(swing {100 * swing:.1f} % of it); steady ({STEADY_WINDOW * 1e3:g} ms means "
+          f"within {100 * STEADY_TOL:g} %) from "
+          + (f"{tSteady:.4g} s" if tSteady is not None else "- (not steady by the end)"))
+    print(f"  expansion loss of the jet (Borda-Carnot, the jet's M = {M:.3f}, N = {N:.3f}): "
+          f"{dpExpansion:.4g} Pa; a uniform jet through the exact orifice: {dpExact:.4g} Pa")
+
+
+def check():
+    ok = True
+    with open(here / "postProcessing" / "orifice.csv") as f:
+        s = {k: float(v) for k, v in next(csv.DictReader(f)).items()}
+    with open(here / "postProcessing" / "pressureDrop.csv") as f:
+        header = next(csv.reader(f))
+    def need(cond, msg):
+        nonlocal ok
+        print(("  ok    " if cond else "  FAIL  ") + msg)
+        ok = ok and cond
+    need(header == ["time", "dp"], f"pressureDrop.csv header {header}")
+    # incompressible: in = out to the pressure solver's tolerance (1e-7
+    # on p, a few 1e-6 of the flow on the quick mesh)
+    need(abs(s["Q_in"] - s["Q_out"]) <= 1e-5 * s["Q_in"],
+         f"volume flow in {s['Q_in']:.8g} = out {s['Q_out']:.8g} m3/s within 1e-5")
+    mode = (here / "system" / "runParameters").read_text().split()[5]
+    need(abs(s["A_prism_mesh"] / s["A_prism_exact"] - 1) < 0.05,
+         f"mesh prism area within 5 % of the exact ({s['A_prism_mesh'] / s['A_prism_exact']:.4f})")
+    # The expansion loss is what the jet must lose at least; contraction,
+    # friction and unfinished mixing add to it: the quick mesh measures
+    # 1.32 times it. Allowed 1.0-1.6: below, energy would be created;
+    # above, the losses upstream of the expansion would outweigh a third of
+    # it, which the smooth converging inlet of the spheres does not give
+    if mode == "smoke":
+        print("  (smoke: the flow is not developed; its pressure drop is not checked)")
+        return ok
+    r = s["dp_end"] / s["dp_expansion"]
+    need(1.0 <= r <= 1.6, f"prism pressure drop {s['dp_end']:.4g} Pa / expansion loss "
+         f"{s['dp_expansion']:.4g} Pa = {r:.3f} (allowed 1.0-1.6)")
+    return ok
+
+
+if __name__ == "__main__":
+    cmd = sys.argv[1] if len(sys.argv) > 1 else ""
+    if cmd == "setup" and len(sys.argv) == 3 and sys.argv[2] in MODES:
+        setup(sys.argv[2])
+    elif cmd == "results":
+        results()
+    elif cmd == "check":
+        sys.exit(0 if check() else 1)
+    else:
+        sys.exit("usage: orifice.py setup smoke|quick|full | results | check")
