@@ -162,3 +162,17 @@ add_test(NAME case.orifice.singlePhase.smoke
                  tutorials/orifice/singlePhase ${CASE_WORK}/orifice/singlePhase/smoke --smoke)
 set_tests_properties(case.orifice.singlePhase.quick.np2 PROPERTIES LABELS "case;parallel" TIMEOUT 1200)
 set_tests_properties(case.orifice.singlePhase.smoke PROPERTIES LABELS "case" TIMEOUT 300)
+
+# The coupled single fine in the orifice (tutorials/orifice/singleParticle,
+# smoke: the two drops from F for a few milliseconds), then the exact
+# momentum exchange on the updraft run, where the fine sits in a moving gas
+# with its volume spread over the 0.5-1 mm cells it overlaps
+add_test(NAME case.orifice.singleParticle.smoke
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/orifice/singleParticle ${CASE_WORK}/orifice/singleParticle/smoke --smoke)
+add_test(NAME case.orifice.singleParticle.momentumExchange
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py momentum
+                 ${CASE_WORK}/orifice/singleParticle/smoke/runs/F_e0.95_updraft_m0/log.demPimpleFoam)
+set_tests_properties(case.orifice.singleParticle.smoke PROPERTIES LABELS "case" TIMEOUT 600)
+set_tests_properties(case.orifice.singleParticle.momentumExchange PROPERTIES LABELS "case"
+    DEPENDS case.orifice.singleParticle.smoke)

@@ -3,14 +3,23 @@
 
   orifice.py setup MODE        system/meshParameters, system/runParameters and
                                constant/triSurface/prism.stl for MODE
-                               (smoke | quick | full); prints what differs
-                               from the study
+                               (smoke | quick | full), and what the case does
+                               not have of common/ (mesh, schemes, solvers,
+                               air); prints what differs from the study
   orifice.py results           postProcessing/pressureDrop.csv (time,dp [Pa])
                                from the surfaceFieldValue outputs, the time to
                                steady state, the mesh's open areas
                                (postProcessing/orifice.csv) and the check
                                against the Borda-Carnot expansion loss
   orifice.py check             exit 1 if the results fail their checks
+  orifice.py drops MODE        singleParticle: runs/NAME, one coupled case a
+                               drop (positions A-F at e 0.92 in still air,
+                               member 0 and perturbed members; F at e 0.95 in
+                               still air and in the 1 m/s updraft)
+  orifice.py passage           singleParticle: postProcessing/passage.csv,
+                               passage_summary.csv, drops.csv, F_still.csv,
+                               F_updraft.csv (trajectory, contact force) and
+                               their prism pressure drops
 
 Geometry: three spheres of 0.025 m touching in a horizontal equilateral
 triangle, centres at z = 0.035 m; the domain is the vertical prism whose
@@ -20,10 +29,12 @@ cross-section is the triangle of the centres (side 0.025 m, height
 import csv
 import math
 import pathlib
+import shutil
 import sys
 import xml.etree.ElementTree as ET
 
 here = pathlib.Path.cwd()
+COMMON = pathlib.Path(__file__).resolve().parent / "common"
 
 SIDE, HEIGHT, Z_CENTRES, R_SPHERE = 0.025, 0.070, 0.035, 0.0125
 RHO, MU = 1.205, 1.822e-5            # air (study's deck)
@@ -48,8 +59,20 @@ MODES = {
 STEADY_WINDOW, STEADY_TOL, END_WINDOW = 0.005, 0.02, 0.02
 
 
+def copy_common(case):
+    """The mesh, schemes, solvers and air of tutorials/orifice/common, into
+    the case where it has none of its own (a case's own file wins)."""
+    for src in COMMON.rglob("*"):
+        dst = case / src.relative_to(COMMON)
+        if src.is_file() and not dst.exists():
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy(src, dst)
+
+
 def setup(mode):
     m = MODES[mode]
+    copy_common(here)
+    (here / "constant" / "triSurface").mkdir(parents=True, exist_ok=True)
     nx = round(0.027 / m["dx"])
     ny = round(0.024 / m["dx"])
     nz = round(HEIGHT / m["dx"])
@@ -59,6 +82,7 @@ def setup(mode):
         % (mode, nx, ny, nz, m["sphereLevel"], m["gapLevel"]))
     (here / "system" / "runParameters").write_text(
         "// written by orifice.py setup %s\nendTime %g;\nwriteInterval %g;\n"
+        "deltaT 1e-05;     // the first step; adjusted to maxCo\n"
         % (mode, m["end"], m["write"]))
     write_prism_stl(here / "constant" / "triSurface" / "prism.stl")
     gapCell = m["dx"] / 2 ** m["gapLevel"]
@@ -94,10 +118,14 @@ def write_prism_stl(path):
         f.write("endsolid sides\n")
 
 
-def read_fo(name, column=1):
+def read_fo(name):
     """Time series of a surfaceFieldValue output (all restarts, in order)."""
+    return read_fo_in(here, name)
+
+
+def read_fo_in(case, name):
     rows = {}
-    for d in sorted((here / "postProcessing" / name).glob("*"), key=lambda p: float(p.name)):
+    for d in sorted((case / "postProcessing" / name).glob("*"), key=lambda p: float(p.name)):
         for f in d.glob("*.dat"):
             for line in f.read_text().splitlines():
                 if line.startswith("#") or not line.strip():
@@ -270,13 +298,216 @@ def check():
     return ok
 
 
+# ---- singleParticle: one coupled run per drop --------------------------------
+POSITIONS = {"A": (4.167, 4.333), "B": (5.83, 1.44), "C": (19.167, 1.44),
+             "D": (20.835, 4.33), "E": (14.167, 15.877), "F": (10.835, 15.877)}
+Z_DROP, SPREAD, SEED = 0.0675, 1e-4, 100   # as tutorials/orifice/dem
+K_STUDY, DEM_DT = 100.0, 1e-6
+Z_SENSORS = (0.0605, 0.0095)
+DROPS = {
+    # members per position A-F (e 0.92, still air), end time of a still-air
+    # and of an updraft run [s], their CFD steps [s] (still air: the gas
+    # moves at the fine's speed, Courant 0.2 at 1e-4 s; updraft: 12 m/s
+    # through the orifice, Courant 0.5 at 2e-5 s on 0.5 mm cells)
+    "smoke": dict(members=0, endStill=0.01, endUp=0.004, dtStill=1e-4, dtUp=2e-5),
+    "quick": dict(members=3, endStill=0.2, endUp=0.15, dtStill=1e-4, dtUp=2e-5),
+    "full": dict(members=10, endStill=0.2, endUp=0.3, dtStill=5e-5, dtUp=1e-5),
+}
+
+
+def drop_runs(mode):
+    """The runs of a mode: name, position, member, e, updraft [m/s], end, dt."""
+    d = DROPS[mode]
+    runs = [dict(name=f"{pos}_e0.92_still_m{m}", position=pos, member=m, e=0.92,
+                 updraft=0.0, end=d["endStill"], dt=d["dtStill"])
+            for pos in POSITIONS for m in range(d["members"])]
+    runs += [dict(name=f"F_e0.95_{kind}_m0", position="F", member=0, e=0.95,
+                  updraft=u, end=d["endUp"] if u else d["endStill"],
+                  dt=d["dtUp"] if u else d["dtStill"])
+             for kind, u in (("still", 0.0), ("updraft", 1.0))]
+    return runs
+
+
+def drop_offsets(members):
+    """The perturbations of x, y per (position, member): member 0 none,
+    the others uniform within +-SPREAD, reproducible."""
+    import random
+    rng = random.Random(SEED)
+    return {(pos, m): (0.0, 0.0) if m == 0 else (rng.uniform(-SPREAD, SPREAD), rng.uniform(-SPREAD, SPREAD))
+            for pos in POSITIONS for m in range(max(members, 1))}
+
+
+def write_dem_prism(path, z0=0.0, z1=0.090):
+    """The prism's three side walls for LIGGGHTS (open top and bottom)."""
+    v = [(0.0, 0.0), (SIDE, 0.0), (SIDE / 2, SIDE * math.sqrt(3) / 2)]
+    with open(path, "w") as f:
+        f.write("solid prism\n")
+        for i in range(3):
+            (x0, y0), (x1, y1) = v[i], v[(i + 1) % 3]
+            n = math.hypot(y1 - y0, x1 - x0)
+            quad = [(x0, y0, z0), (x1, y1, z0), (x1, y1, z1), (x0, y0, z1)]
+            for tri in ((0, 1, 2), (0, 2, 3)):
+                f.write("  facet normal %g %g 0\n    outer loop\n" % ((y1 - y0) / n, -(x1 - x0) / n))
+                for k in tri:
+                    f.write("      vertex %.9g %.9g %.9g\n" % quad[k])
+                f.write("    endloop\n  endfacet\n")
+        f.write("endsolid prism\n")
+
+
+def make_drop_runs(mode):
+    """runs/NAME for every run of the mode, from this case (its mesh in
+    constant/polyMesh); prints the names, one a line."""
+    runs = drop_runs(mode)
+    offsets = drop_offsets(DROPS[mode]["members"])
+    for r in runs:
+        dst = here / "runs" / r["name"]
+        if dst.exists():
+            shutil.rmtree(dst)
+        for sub in ("system", "constant"):
+            shutil.copytree(here / sub, dst / sub)
+        shutil.copytree(here / "0.orig", dst / "0")
+        (dst / "postProcessing").mkdir()
+        shutil.copy(here / "DEM" / "in.single", dst / "in.single")
+        write_dem_prism(dst / "prism.stl")
+        dx, dy = offsets[(r["position"], r["member"])]
+        xmm, ymm = POSITIONS[r["position"]]
+        (dst / "vars.in").write_text(
+            f"# written by orifice.py drops {mode}: run {r['name']}\n"
+            f"variable K equal {K_STUDY}\nvariable e equal {r['e']}\n"
+            f"variable dt equal {DEM_DT}\nvariable advisorMode string warn\n"
+            f"variable x0 equal {xmm / 1000 + dx:.9g}\nvariable y0 equal {ymm / 1000 + dy:.9g}\n"
+            f"variable z0 equal {Z_DROP}\n")
+        (dst / "system" / "runParameters").write_text(
+            f"// written by orifice.py drops {mode}: run {r['name']}\n"
+            f"endTime {r['end']:g};\ndeltaT {r['dt']:g};\nwriteInterval {r['end']:g};\n"
+            f"updraft {r['updraft']:g};\n")
+        (dst / "run.info").write_text("".join(f"{k}={v}\n" for k, v in r.items()))
+        print(r["name"])
+
+
+def read_run_info(run):
+    info = dict(line.split("=", 1) for line in (run / "run.info").read_text().split())
+    for k in ("member",):
+        info[k] = int(info[k])
+    for k in ("e", "updraft", "end", "dt"):
+        info[k] = float(info[k])
+    return info
+
+
+def read_csv_rows(path):
+    with open(path) as f:
+        lines = [l for l in f if l.strip() and not l.startswith("#")]
+    return list(csv.DictReader(lines))
+
+
+def passage():
+    """postProcessing/passage.csv (position,K,member,passing_time) of the
+    still-air drops at e 0.92, passage_summary.csv per position, and per
+    run of the F drops at e 0.95 postProcessing/F_<kind>.csv (trajectory:
+    time,x,y,z,vz,speed,contact_force,cumulative_contact_force) with
+    postProcessing/drops.csv, one row a run (residence time above the
+    orifice, first contact, peak and time-integrated contact force, prism
+    pressure drop at the end)."""
+    out = here / "postProcessing"
+    out.mkdir(exist_ok=True)
+    runs = sorted((here / "runs").glob("*/run.info"))
+    rows, summary, drops = [], {}, []
+    for info_path in runs:
+        run = info_path.parent
+        info = read_run_info(run)
+        sensors = read_csv_rows(run / "postProcessing" / "sensors.csv") \
+            if (run / "postProcessing" / "sensors.csv").exists() else []
+        tPass = float(sensors[0]["passing_time[s]"]) if sensors else None
+        traj = read_csv_rows(run / "postProcessing" / "trajectory.csv")
+        force = read_csv_rows(run / "postProcessing" / "contactForce.csv")
+        if info["e"] == 0.92 and info["updraft"] == 0.0:
+            rows.append((info["position"], f"{K_STUDY:g}", info["member"],
+                         f"{tPass:.6f}" if tPass is not None else ""))
+            summary.setdefault(info["position"], []).append((info["member"], tPass))
+        # time above the orifice: until the fine's centre first drops
+        # below the sphere-centre plane (its narrowest section)
+        below = [float(r["time"]) for r in traj if float(r["z"]) < Z_CENTRES]
+        tAbove = below[0] if below else float("nan")
+        F = [(float(r["time[s]"]), float(r["F[N]"])) for r in force]
+        impulse, cumulative = 0.0, []
+        for (t0, f0), (t1, f1) in zip([F[0]] + F[:-1], F):
+            impulse += 0.5 * (f0 + f1) * (t1 - t0)
+            cumulative.append(impulse)
+        touching = [t for t, f in F if f > 0]
+        pin, pout = dict(read_fo_in(run, "inletP")), dict(read_fo_in(run, "outletP"))
+        times = sorted(set(pin) & set(pout))
+        dp = [(t, RHO * (pin[t][0] - pout[t][0]) - RHO * G * HEIGHT) for t in times]
+        if info["e"] == 0.95:
+            kind = "updraft" if info["updraft"] else "still"
+            fmap = {round(t, 9): (f, c) for (t, f), c in zip(F, cumulative)}
+            with open(out / f"F_{kind}.csv", "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["time", "x", "y", "z", "vz", "speed", "contact_force",
+                            "cumulative_contact_force"])
+                for r in traj:
+                    fc = fmap.get(round(float(r["time"]), 9), ("", ""))
+                    w.writerow([r["time"], r["x"], r["y"], r["z"], r["vz"], r["speed"],
+                                *[f"{v:.6g}" if v != "" else "" for v in fc]])
+            with open(out / f"F_{kind}_pressureDrop.csv", "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["time", "dp"])
+                for t, v in dp:
+                    w.writerow([f"{t:.8g}", f"{v:.8g}"])
+        drops.append(dict(
+            run=run.name, position=info["position"], member=info["member"], e=info["e"],
+            updraft=info["updraft"], end=info["end"],
+            passing_time=f"{tPass:.6f}" if tPass is not None else "",
+            time_above_orifice=f"{tAbove:.6f}",
+            first_contact=f"{touching[0]:.6f}" if touching else "",
+            peak_contact_force=f"{max((f for t, f in F), default=0.0):.6g}",
+            contact_impulse=f"{impulse:.6g}",
+            dp_end=f"{dp[-1][1]:.6g}" if dp else ""))
+    with open(out / "passage.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["position", "K", "member", "passing_time"])
+        w.writerows(rows)
+    with open(out / "passage_summary.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["position", "K", "drops", "passed", "member0_passing_time", "mean", "std"])
+        for pos in POSITIONS:
+            if pos not in summary:
+                continue
+            members = sorted(summary[pos])
+            ts = [t for m, t in members if t is not None]
+            t0 = dict(members).get(0)
+            mean = sum(ts) / len(ts) if ts else float("nan")
+            std = (math.sqrt(sum((t - mean) ** 2 for t in ts) / (len(ts) - 1))
+                   if len(ts) > 1 else float("nan"))
+            w.writerow([pos, f"{K_STUDY:g}", len(members), len(ts),
+                        f"{t0:.6f}" if t0 is not None else "", f"{mean:.6f}", f"{std:.6f}"])
+            print(f"position {pos}: {len(ts)}/{len(members)} drops passed; member 0 "
+                  + (f"{t0:.4f} s" if t0 is not None else "-")
+                  + f", mean {mean:.4f} s, spread (std) {std:.4f} s")
+    if drops:
+        with open(out / "drops.csv", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(drops[0]))
+            w.writeheader()
+            w.writerows(drops)
+        for d in drops:
+            if d["e"] == 0.95:
+                print(f"F, e 0.95, updraft {d['updraft']:g} m/s: above the orifice "
+                      f"{d['time_above_orifice']} s, passing time {d['passing_time'] or '-'} s, "
+                      f"contact impulse {d['contact_impulse']} N s, prism pressure drop at "
+                      f"{d['end']:g} s {d['dp_end']} Pa")
+
+
 if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
     if cmd == "setup" and len(sys.argv) == 3 and sys.argv[2] in MODES:
         setup(sys.argv[2])
     elif cmd == "results":
         results()
+    elif cmd == "drops" and len(sys.argv) == 3 and sys.argv[2] in DROPS:
+        make_drop_runs(sys.argv[2])
+    elif cmd == "passage":
+        passage()
     elif cmd == "check":
         sys.exit(0 if check() else 1)
     else:
-        sys.exit("usage: orifice.py setup smoke|quick|full | results | check")
+        sys.exit("usage: orifice.py setup MODE | results | check | drops MODE | passage"
+                 "   (MODE: smoke, quick, full)")
