@@ -15,7 +15,7 @@ Description
 
     // with particles other than none:
     dragLaw         Gidaspow;       // SchillerNaumann | Ergun | WenYu | Gidaspow
-    voidFraction    divided;        // centre | divided
+    voidFraction    divided;        // centre | divided | spread
     alphaMin        0.2;            // floor on alpha_f, in (0, 1)
     fixedBed                        // a bed that never moves (required
     {                               // for fixedBed, optional for liggghts)

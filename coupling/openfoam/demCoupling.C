@@ -26,13 +26,6 @@ double now()
     ).count();
 }
 
-const std::vector<::bedflow::coupling::SubPoint>& modelPoints(const Foam::word& name)
-{
-    return ::bedflow::coupling::subPoints
-    (
-        ::bedflow::coupling::voidFractionModelFromName(name)
-    );
-}
 }
 
 
@@ -69,7 +62,10 @@ Foam::bedflow::demCoupling::demCoupling
     props_(props),
     ownsMpi_(false),
     drag_(::bedflow::coupling::DragLawRegistry::builtIn().create(props.dragLaw)),
-    subPoints_(modelPoints(props.voidFraction)),
+    voidFractionModel_
+    (
+        ::bedflow::coupling::voidFractionModelFromName(props.voidFraction)
+    ),
     nDemSteps_(0),
     restarted_(false),
     minResponseTime_(VGREAT),
@@ -252,6 +248,69 @@ void Foam::bedflow::demCoupling::reportTiming() const
 }
 
 
+std::vector<double> Foam::bedflow::demCoupling::kernelRadiusOverCell
+(
+    const labelList& centres
+) const
+{
+    std::vector<double> radiusOverCell(received_.size(), 0.0);
+    if (voidFractionModel_ != ::bedflow::coupling::VoidFractionModel::spread)
+    {
+        return radiusOverCell;
+    }
+
+    const scalarField& V = mesh_.V();
+    std::vector<double> dx(received_.size(), 0.0);
+    bool anyElsewhere = false;
+    forAll(centres, k)
+    {
+        if (centres[k] >= 0)
+        {
+            dx[k] = Foam::cbrt(V[centres[k]]);
+        }
+        else
+        {
+            anyElsewhere = true;
+        }
+    }
+    // A kernel must be one point set on every rank that holds part of it:
+    // a particle whose centre is on another rank takes the size of the cell
+    // there (the mean, should two ranks hold the centre on their common
+    // face). Most steps every centre is local: one reduction tells, and the
+    // two exchanges are skipped
+    if (returnReduce(anyElsewhere, orOp<bool>()))
+    {
+        std::vector<double> held(2*received_.size());
+        forAll(centres, k)
+        {
+            held[2*k] = dx[k];
+            held[2*k + 1] = centres[k] >= 0;
+        }
+        const std::vector<double> sum = exchange_->gather(held, 2);
+        std::vector<double> mean(sum.size()/2, 0.0);
+        for (std::size_t i = 0; i < mean.size(); ++i)
+        {
+            if (sum[2*i + 1] > 0)
+            {
+                mean[i] = sum[2*i]/sum[2*i + 1];
+            }
+        }
+        dx = exchange_->scatter(mean, 1);
+    }
+
+    // A centre in no cell (beyond a wall) leaves 0: the divided set
+    const scalar L = props_.smoothingLength;
+    forAll(centres, k)
+    {
+        if (dx[k] > 0)
+        {
+            radiusOverCell[k] = max(received_[k].radius, L)/dx[k];
+        }
+    }
+    return radiusOverCell;
+}
+
+
 void Foam::bedflow::demCoupling::receive()
 {
     const scalar L = props_.smoothingLength;
@@ -267,6 +326,23 @@ void Foam::bedflow::demCoupling::receive()
             << " no gas and give none of their volume" << endl;
     }
 
+    labelList centres(received_.size());
+    forAll(centres, k)
+    {
+        const auto& q = received_[k];
+        const label tag = label(q.tag);
+        centres[k] = locate
+        (
+            point(q.position[0], q.position[1], q.position[2]),
+            lastCell_.lookup(tag, -1)
+        );
+        if (centres[k] >= 0)
+        {
+            lastCell_.set(tag, centres[k]);
+        }
+    }
+    const std::vector<double> radiusOverCell(kernelRadiusOverCell(centres));
+
     kernelStart_.setSize(label(received_.size()) + 1);
     kernelCell_.clear();
     kernelWeight_.clear();
@@ -275,14 +351,13 @@ void Foam::bedflow::demCoupling::receive()
         kernelStart_[k] = kernelCell_.size();
         const auto& q = received_[k];
         const point c(q.position[0], q.position[1], q.position[2]);
-        const label tag = label(q.tag);
-        const label centre = locate(c, lastCell_.lookup(tag, -1));
-        if (centre >= 0)
-        {
-            lastCell_.set(tag, centre);
-        }
+        const label centre = centres[k];
         const scalar R = max(q.radius, L);
-        for (const auto& sp : subPoints_)
+        for
+        (
+            const auto& sp
+          : ::bedflow::coupling::subPoints(voidFractionModel_, radiusOverCell[k])
+        )
         {
             const point pt
             (
@@ -391,6 +466,15 @@ void Foam::bedflow::demCoupling::advise()
     reduce(ratioMax, maxOp<scalar>());
     const scalar kernelOverCell =
         props_.smoothingLength > 0 && ratioMax > 0 ? 0 : ratioMax;
+    const bool spread =
+        voidFractionModel_ == ::bedflow::coupling::VoidFractionModel::spread;
+    // spread's cost: its points per particle grow as (R/dx)^3
+    label maxPoints = 0;
+    forAll(received_, k)
+    {
+        maxPoints = max(maxPoints, kernelStart_[k+1] - kernelStart_[k]);
+    }
+    reduce(maxPoints, maxOp<label>());
 
     Info<< "demCoupling advisor:" << nl
         << "    coupling interval / fastest particle response time m_p/C_p: "
@@ -398,7 +482,10 @@ void Foam::bedflow::demCoupling::advise()
         << " above 1, accurate below 0.1)" << nl
         << "    largest particle diameter / cell size: " << ratioMax
         << " (void fraction " << props_.voidFraction
-        << ", smoothingLength " << props_.smoothingLength << " m)" << endl;
+        << (spread ? ": each particle over the cells it overlaps" : "")
+        << ", smoothingLength " << props_.smoothingLength << " m)" << nl
+        << "    kernel points per particle on a rank: up to " << maxPoints
+        << endl;
 
     if (ratio > 1)
     {
@@ -423,15 +510,17 @@ void Foam::bedflow::demCoupling::advise()
         msg << "particles up to " << kernelOverCell
             << " cell sizes across with the centre void-fraction model: it"
             << " lumps each particle into one cell (fit below 0.3); use"
-            << " voidFraction divided and a smoothingLength of 1-2 cells";
+            << " voidFraction divided and a smoothingLength of 1-2 cells"
+            << " (spread for particles as large as cells or larger)";
         props_.advise("cellSize", msg.str());
     }
-    else if (kernelOverCell > 1)
+    else if (!spread && kernelOverCell > 1)
     {
         OStringStream msg;
         msg << "particles up to " << kernelOverCell
             << " cell sizes across and no smoothingLength: set a"
-            << " smoothingLength of at least one particle radius plus a cell";
+            << " smoothingLength of at least one particle radius plus a cell,"
+            << " or use voidFraction spread";
         props_.advise("cellSize", msg.str());
     }
 }

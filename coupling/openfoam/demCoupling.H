@@ -8,10 +8,12 @@ Description
     Moving particles from a LIGGGHTS instance hosted on the solver's ranks.
 
     Each particle is represented on the mesh by a kernel: the points of the
-    void-fraction model (centre: 1, divided: 48) inside a sphere of radius
-    R = max(r_p, smoothingLength), each with a weight w_j (sum 1). The same
-    weights spread the particle's volume (alpha_p) and its drag, and average
-    the gas velocity it sees. One coupling step (per CFD time step):
+    void-fraction model (centre: 1, divided: 48, spread: a lattice of a
+    quarter of the centre cell's size, see SubPoints.hpp) inside a sphere
+    of radius R = max(r_p, smoothingLength), each with a weight w_j (sum 1).
+    The same weights spread the particle's volume (alpha_p) and its drag,
+    and average the gas velocity it sees. One coupling step (per CFD time
+    step):
       1. evolve(): the DEM advances deltaT/dt_DEM steps with the forces of
          the previous step; each DEM rank sends its local particles to the
          CFD ranks whose subdomain box the kernel touches;
@@ -46,7 +48,8 @@ Description
 #include <vector>
 
 namespace bedflow { namespace coupling {
-class DemSession; class ParticleExchange; class DragLaw; struct ParticleRecord; struct SubPoint;
+class DemSession; class ParticleExchange; class DragLaw; struct ParticleRecord;
+enum class VoidFractionModel;
 } }
 
 namespace Foam
@@ -62,7 +65,7 @@ class demCoupling
     std::unique_ptr<::bedflow::coupling::DemSession> dem_;
     std::unique_ptr<::bedflow::coupling::ParticleExchange> exchange_;
     std::unique_ptr<::bedflow::coupling::DragLaw> drag_;
-    const std::vector<::bedflow::coupling::SubPoint>& subPoints_;
+    const ::bedflow::coupling::VoidFractionModel voidFractionModel_;
     label nDemSteps_;
     bool restarted_;
 
@@ -95,6 +98,11 @@ class demCoupling
     Map<label> lastCell_;
 
     label locate(const point& pt, label hint) const;
+
+    //- Per received particle: kernel radius over the size of the cell
+    //  holding its centre (collective), for the spread model's lattice;
+    //  0 for the other models
+    std::vector<double> kernelRadiusOverCell(const labelList& centres) const;
 
 public:
 

@@ -11,6 +11,57 @@
 #include <fstream>
 #include <sstream>
 
+namespace
+{
+//- Per bead: its radius over the size of the cell holding its centre, the
+//  same on every rank, since every rank locates every bead's points (the
+//  sets must agree). A bead whose centre lies outside the mesh (a periodic
+//  image straddling a side) takes the smallest of the ranks' cells nearest
+//  to its centre.
+Foam::scalarList spreadRadiusOverCell
+(
+    const Foam::fvMesh& mesh,
+    const Foam::UList<Foam::point>& centres,
+    const Foam::UList<Foam::scalar>& diameters
+)
+{
+    using namespace Foam;
+    const scalarField& V = mesh.V();
+    scalarList cellSize(centres.size(), 0.0);
+    scalarList nHolding(centres.size(), 0.0);
+    scalarList nearestSize(centres.size(), GREAT);
+    forAll(centres, i)
+    {
+        const label celli = mesh.findCell(centres[i], polyMesh::CELL_TETS);
+        if (celli >= 0)
+        {
+            cellSize[i] = Foam::cbrt(V[celli]);
+            nHolding[i] = 1;
+        }
+        else if (mesh.nCells())
+        {
+            nearestSize[i] = Foam::cbrt(V[mesh.findNearestCell(centres[i])]);
+        }
+    }
+    // a centre on a face between ranks may be held twice: the mean
+    Pstream::listCombineGather(cellSize, plusEqOp<scalar>());
+    Pstream::listCombineScatter(cellSize);
+    Pstream::listCombineGather(nHolding, plusEqOp<scalar>());
+    Pstream::listCombineScatter(nHolding);
+    Pstream::listCombineGather(nearestSize, minEqOp<scalar>());
+    Pstream::listCombineScatter(nearestSize);
+
+    scalarList radiusOverCell(centres.size());
+    forAll(centres, i)
+    {
+        const scalar dx = nHolding[i] > 0 ? cellSize[i]/nHolding[i] : nearestSize[i];
+        radiusOverCell[i] = 0.5*diameters[i]/dx;
+    }
+    return radiusOverCell;
+}
+}
+
+
 Foam::bedflow::fixedBed::fixedBed
 (
     const fvMesh& mesh,
@@ -35,17 +86,10 @@ Foam::bedflow::fixedBed::fixedBed
             << " (fixedBed/file in " << props.name() << ")" << exit(FatalError);
     }
 
-    const auto& points =
-        ::bedflow::coupling::subPoints
-        (
-            ::bedflow::coupling::voidFractionModelFromName(props.voidFraction)
-        );
-
+    DynamicList<point> centres;
     DynamicList<scalar> diameters;
     std::string line;
     label lineNo = 0;
-    label nLocated = 0;
-    scalarList placed;  // per particle: share located on this rank
     while (std::getline(in, line))
     {
         ++lineNo;
@@ -64,26 +108,44 @@ Foam::bedflow::fixedBed::fixedBed
                 << " x,y,z,d [m] with d > 0, got '" << line.c_str() << "'"
                 << exit(FatalError);
         }
-        const label particlei = diameters.size();
+        centres.append(point(x, y, z));
         diameters.append(d);
-        const scalar r = 0.5*d;
-        scalar located = 0;
-        for (const auto& sp : points)
+    }
+
+    const auto model =
+        ::bedflow::coupling::voidFractionModelFromName(props.voidFraction);
+    const scalarList radiusOverCell
+    (
+        model == ::bedflow::coupling::VoidFractionModel::spread
+      ? spreadRadiusOverCell(mesh, centres, diameters)
+      : scalarList(centres.size(), 0.0)
+    );
+
+    label nLocated = 0;
+    scalarList placed(centres.size(), 0.0);  // per particle: share located on this rank
+    forAll(centres, particlei)
+    {
+        const point& c = centres[particlei];
+        const scalar r = 0.5*diameters[particlei];
+        for
+        (
+            const auto& sp
+          : ::bedflow::coupling::subPoints(model, radiusOverCell[particlei])
+        )
         {
             const point pt
             (
-                x + r*sp.offset[0], y + r*sp.offset[1], z + r*sp.offset[2]
+                c.x() + r*sp.offset[0], c.y() + r*sp.offset[1], c.z() + r*sp.offset[2]
             );
             const label celli = mesh.findCell(pt, polyMesh::CELL_TETS);
             if (celli >= 0)
             {
                 cellParticles_[celli].append(particlei);
                 cellShares_[celli].append(sp.share);
-                located += sp.share;
+                placed[particlei] += sp.share;
             }
         }
-        placed.append(located);
-        if (located > 0) ++nLocated;
+        if (placed[particlei] > 0) ++nLocated;
     }
     diameters_.transfer(diameters);
     nParticles_ = diameters_.size();

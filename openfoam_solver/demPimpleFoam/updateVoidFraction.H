@@ -21,7 +21,13 @@
             << ") in cell " << celli << " at " << mesh.C()[celli]
             << ", time " << runTime.timeName()
             << ". The last written time is the last good state."
-            << " Use the divided void-fraction model or a coarser mesh."
+            << (
+                   coupling.voidFraction == "spread"
+                 ? " With the spread void-fraction model, cells inside a"
+                   " particle or at the contact of two are (nearly) solid:"
+                   " use cells larger than the particles."
+                 : " Use the divided void-fraction model or a coarser mesh."
+               )
             << exit(FatalError);
     }
     alphaf.correctBoundaryConditions();
