@@ -29,14 +29,23 @@ const volVectorField KdUpExplicit
     KdUp - (explicitDrag ? 1 : 0)*KdDem*U.oldTime()
 );
 
-const volScalarField alphafNu("alphafNu", alphaf*laminarTransport.nu());
+// the viscous (and Reynolds) stress -div(alpha_f nu_eff dev2(grad U + grad U^T))
+tmp<fvVectorMatrix> tStress;
+if (turbulence)
+{
+    tStress = turbulence->divDevRhoReff(U);
+}
+else
+{
+    const volScalarField alphafNu("alphafNu", alphaf*laminarTransport.nu());
+    tStress = -fvm::laplacian(alphafNu, U) - fvc::div(alphafNu*dev2(T(fvc::grad(U))));
+}
 
 tmp<fvVectorMatrix> tUEqn
 (
     fvm::ddt(alphaf, U) + fvm::div(alphaPhi, U)
   - fvm::Sp(fvc::ddt(alphaf) + fvc::div(alphaPhi), U)
-  - fvm::laplacian(alphafNu, U)
-  - fvc::div(alphafNu*dev2(T(fvc::grad(U))))
+  + tStress
   + fvm::Sp(Kd, U)
  ==
     fvOptions(U)

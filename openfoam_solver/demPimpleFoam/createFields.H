@@ -114,6 +114,30 @@ const surfaceScalarField& alphapf =
 alphaf.oldTime();   // keep the old time level: alpha_f changes with the DEM
 #include "updateVoidFraction.H"
 
+// Turbulence: with constant/turbulenceProperties, OpenFOAM's models for a
+// gas of volume fraction alpha_f (libDPMTurbulenceModels, as DPMFoam's):
+// simulationType laminar or RAS (kEpsilon, kOmegaSST, ...) or LES. Without
+// the file, laminar through the solver's own viscous term, the very terms
+// of the models' laminar Stokes (the cases without it are unchanged)
+autoPtr<gasTurbulenceModel> turbulence;
+if
+(
+    IOobject
+    (
+        turbulenceModel::propertiesName, runTime.constant(), mesh,
+        IOobject::MUST_READ
+    ).typeHeaderOk<IOdictionary>(true)
+)
+{
+    turbulence = gasTurbulenceModel::New(alphaf, U, alphaPhi, phi, laminarTransport);
+    turbulence->validate();
+}
+else
+{
+    Info<< "No constant/" << turbulenceModel::propertiesName
+        << ": laminar gas" << nl << endl;
+}
+
 // The first DEM interval already feels the initial gas; after a restart the
 // forces in effect at the restart time came back with the DEM's restart file
 if (dem)

@@ -21,17 +21,29 @@ Description
     set in constant/couplingProperties: no particles (alpha_f = 1), a fixed
     bed whose void fraction is computed once, and/or moving particles of a
     LIGGGHTS instance hosted on the same MPI ranks, advanced by a whole
-    number of DEM steps per CFD step. The gas is laminar.
+    number of DEM steps per CFD step. The gas is laminar unless
+    constant/turbulenceProperties selects one of OpenFOAM's turbulence
+    models (RAS or LES), weighted by alpha_f as in DPMFoam; nu in the
+    equation above is then nu + nu_t.
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "couplingProperties.H"
 #include "fixedBed.H"
 #include "demCoupling.H"
+
+namespace Foam
+{
+    // OpenFOAM's turbulence models for a phase of volume fraction alpha_f,
+    // as libDPMTurbulenceModels instantiates them for DPMFoam
+    typedef PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>
+        gasTurbulenceModel;
+}
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -88,6 +100,10 @@ int main(int argc, char *argv[])
             if (pimple.turbCorr())
             {
                 laminarTransport.correct();
+                if (turbulence)
+                {
+                    turbulence->correct();
+                }
             }
         }
 

@@ -176,3 +176,15 @@ add_test(NAME case.orifice.singleParticle.momentumExchange
 set_tests_properties(case.orifice.singleParticle.smoke PROPERTIES LABELS "case" TIMEOUT 600)
 set_tests_properties(case.orifice.singleParticle.momentumExchange PROPERTIES LABELS "case"
     DEPENDS case.orifice.singleParticle.smoke)
+
+# OpenFOAM's turbulence models in demPimpleFoam (constant/turbulenceProperties):
+# the turbulent channel against pimpleFoam (1e-8) and Dean's correlation
+# (15 %, the tutorial's own checks), and laminar Stokes through the models
+# against the solver's own viscous term (1e-12)
+add_test(NAME case.validation.turbulentChannel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/turbulentChannel ${CASE_WORK}/turbulentChannel)
+add_test(NAME case.coupling.turbulenceLaminar
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/turbulence_laminar.sh ${CASE_WORK}/turbulenceLaminar)
+set_tests_properties(case.validation.turbulentChannel case.coupling.turbulenceLaminar
+    PROPERTIES LABELS "case" TIMEOUT 300)

@@ -48,7 +48,7 @@ MODES = {
     # base cell [m], refinement level at the spheres and in the orifice
     # region, end time [s], write interval [s]
     "smoke": dict(dx=0.001, sphereLevel=1, gapLevel=1, end=0.005, write=0.005),
-    "quick": dict(dx=0.001, sphereLevel=1, gapLevel=1, end=0.1, write=0.05),
+    "quick": dict(dx=0.001, sphereLevel=1, gapLevel=1, end=0.06, write=0.03),
     "full": dict(dx=0.0005, sphereLevel=1, gapLevel=2, end=0.3, write=0.05),
 }
 # The laminar jet through the orifice sways, so the prism pressure drop
@@ -286,7 +286,7 @@ def check():
          f"mesh prism area within 5 % of the exact ({s['A_prism_mesh'] / s['A_prism_exact']:.4f})")
     # The expansion loss is what the jet must lose at least; contraction,
     # friction and unfinished mixing add to it: the quick mesh measures
-    # 1.32 times it. Allowed 1.0-1.6: below, energy would be created;
+    # 1.33 times it. Allowed 1.0-1.6: below, energy would be created;
     # above, the losses upstream of the expansion would outweigh a third of
     # it, which the smooth converging inlet of the spheres does not give
     if mode == "smoke":
