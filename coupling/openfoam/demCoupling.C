@@ -31,8 +31,8 @@ double now()
 
 Foam::label Foam::bedflow::demCoupling::locate(const point& pt, label hint) const
 {
-    // The hint cell (last cell, or the particle's centre cell for its
-    // kernel points) and its neighbours first, with the cheap face-plane
+    // The hint cell (last cell, or the cell of the particle's previous
+    // kernel point) and its neighbours first, with the cheap face-plane
     // test (exact for convex cells), then the octree
     if (hint >= 0)
     {
@@ -353,6 +353,9 @@ void Foam::bedflow::demCoupling::receive()
         const point c(q.position[0], q.position[1], q.position[2]);
         const label centre = centres[k];
         const scalar R = max(q.radius, L);
+        // consecutive kernel points are lattice neighbours (spread): the
+        // last point's cell is the best first guess for the next
+        label hint = centre;
         for
         (
             const auto& sp
@@ -365,9 +368,10 @@ void Foam::bedflow::demCoupling::receive()
             );
             const bool atCentre =
                 sp.offset[0] == 0 && sp.offset[1] == 0 && sp.offset[2] == 0;
-            const label celli = atCentre ? centre : locate(pt, centre);
+            const label celli = atCentre ? centre : locate(pt, hint);
             if (celli >= 0)
             {
+                hint = celli;
                 kernelCell_.append(celli);
                 kernelWeight_.append(sp.share);
             }

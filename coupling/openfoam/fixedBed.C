@@ -30,6 +30,8 @@ Foam::scalarList spreadRadiusOverCell
     scalarList cellSize(centres.size(), 0.0);
     scalarList nHolding(centres.size(), 0.0);
     scalarList nearestSize(centres.size(), GREAT);
+    scalarList nearestDistance(centres.size(), GREAT);
+    scalarList localDistance(centres.size(), GREAT);
     forAll(centres, i)
     {
         const label celli = mesh.findCell(centres[i], polyMesh::CELL_TETS);
@@ -40,7 +42,21 @@ Foam::scalarList spreadRadiusOverCell
         }
         else if (mesh.nCells())
         {
-            nearestSize[i] = Foam::cbrt(V[mesh.findNearestCell(centres[i])]);
+            const label nearest = mesh.findNearestCell(centres[i]);
+            nearestSize[i] = Foam::cbrt(V[nearest]);
+            localDistance[i] = mag(mesh.C()[nearest] - centres[i]);
+        }
+    }
+    nearestDistance = localDistance;
+    // a centre outside the mesh (a periodic image) takes the size of the
+    // cell nearest to it over all ranks (the smallest on a tie), as in serial
+    Pstream::listCombineGather(nearestDistance, minEqOp<scalar>());
+    Pstream::listCombineScatter(nearestDistance);
+    forAll(centres, i)
+    {
+        if (localDistance[i] > nearestDistance[i])
+        {
+            nearestSize[i] = GREAT;   // another rank has a nearer cell
         }
     }
     // a centre on a face between ranks may be held twice: the mean

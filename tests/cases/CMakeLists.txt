@@ -188,3 +188,16 @@ add_test(NAME case.coupling.turbulenceLaminar
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/turbulence_laminar.sh ${CASE_WORK}/turbulenceLaminar)
 set_tests_properties(case.validation.turbulentChannel case.coupling.turbulenceLaminar
     PROPERTIES LABELS "case" TIMEOUT 300)
+
+# 30 fines dropped together above the orifice (tutorials/orifice/multiParticle,
+# smoke: a few milliseconds in still air and in the updraft), then the exact
+# momentum exchange of the updraft run with 30 spread kernels
+add_test(NAME case.orifice.multiParticle.smoke
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/orifice/multiParticle ${CASE_WORK}/orifice/multiParticle/smoke --smoke)
+add_test(NAME case.orifice.multiParticle.momentumExchange
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coupling.py momentum
+                 ${CASE_WORK}/orifice/multiParticle/smoke/runs/updraft/log.demPimpleFoam)
+set_tests_properties(case.orifice.multiParticle.smoke PROPERTIES LABELS "case" TIMEOUT 600)
+set_tests_properties(case.orifice.multiParticle.momentumExchange PROPERTIES LABELS "case"
+    DEPENDS case.orifice.multiParticle.smoke)

@@ -238,3 +238,33 @@ TEST(VoidFraction, SpreadKeepsBeadLargerThanCellsInItsCells)
     EXPECT_LT(spread.maxFill, 1.01);
     EXPECT_LT(spread.misplaced, divided.misplaced / 4);  // measured 0.133 against 0.606
 }
+
+// A refined mesh (snappyHexMesh): the centre's cell of size dx next to
+// cells of dx/2. Up to R = 4 dx the spacing is dx/4, two layers per halved
+// cell: measured at most 1.084 of their volume (the cut cubes' points moved
+// inside the sphere crowd some cells). Tolerance 1.1. Beyond R = 4 dx a
+// halved cell holds one layer and reaches 1.37, or 8 when the centre sits
+// on a half-cell offset (points on faces): documented, not supported.
+TEST(VoidFraction, SpreadKeepsHalvedNeighbourCellsNearlyFull)
+{
+    const std::array<double, 3> offsets[] = {
+        {0.0, 0.0, 0.0}, {0.5, 0.5, 0.5}, {0.1, 0.2, 0.3}, {0.93, 0.41, 0.07}, {0.99, 0.01, 0.5}};
+    for (const double q : {2.5, 3.0, 4.0}) {
+        double maxFill = 0;
+        for (const auto& offset : offsets) {
+            for (const auto& cell : cellFill(subPoints(VoidFractionModel::spread, q), 0.5 / q, offset)) {
+                maxFill = std::max(maxFill, cell.second);
+            }
+        }
+        EXPECT_LT(maxFill, 1.1) << "R/dx " << q;
+    }
+    // R = 5 dx, off the half-cell planes: one layer per halved cell, 1.24
+    // and 1.34 measured; an odd 3 spacings per cell gave 2.4
+    for (const auto& offset : {std::array<double, 3>{0.1, 0.2, 0.3}, std::array<double, 3>{0.93, 0.41, 0.07}}) {
+        double maxFill = 0;
+        for (const auto& cell : cellFill(subPoints(VoidFractionModel::spread, 5.0), 0.1, offset)) {
+            maxFill = std::max(maxFill, cell.second);
+        }
+        EXPECT_LT(maxFill, 1.4);
+    }
+}

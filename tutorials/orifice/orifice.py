@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Mesh inputs and results of the orifice tutorials with gas (spec section 3).
 
-  orifice.py setup MODE        system/meshParameters, system/runParameters and
+  orifice.py setup MODE [H]    system/meshParameters, system/runParameters and
                                constant/triSurface/prism.stl for MODE
-                               (smoke | quick | full), and what the case does
+                               (smoke | quick | full; prism height H, default
+                               0.070 m), and what the case does
                                not have of common/ (mesh, schemes, solvers,
                                air); prints what differs from the study
   orifice.py results           postProcessing/pressureDrop.csv (time,dp [Pa])
@@ -20,6 +21,10 @@
                                passage_summary.csv, drops.csv, F_still.csv,
                                F_updraft.csv (trajectory, contact force) and
                                their prism pressure drops
+  orifice.py arch MODE         multiParticle: runs/still and runs/updraft
+  orifice.py archResults       multiParticle: postProcessing/arch_still.csv,
+                               arch_updraft.csv (counts and contact force vs
+                               time) and arch.csv (arch formed, collapsed)
 
 Geometry: three spheres of 0.025 m touching in a horizontal equilateral
 triangle, centres at z = 0.035 m; the domain is the vertical prism whose
@@ -69,22 +74,22 @@ def copy_common(case):
             shutil.copy(src, dst)
 
 
-def setup(mode):
+def setup(mode, height=HEIGHT):
     m = MODES[mode]
     copy_common(here)
     (here / "constant" / "triSurface").mkdir(parents=True, exist_ok=True)
     nx = round(0.027 / m["dx"])
     ny = round(0.024 / m["dx"])
-    nz = round(HEIGHT / m["dx"])
+    nz = round(height / m["dx"])
     (here / "system" / "meshParameters").write_text(
         "// written by orifice.py setup %s\n"
-        "nx %d; ny %d; nz %d;\nsphereLevel %d;\ngapLevel %d;\n"
-        % (mode, nx, ny, nz, m["sphereLevel"], m["gapLevel"]))
+        "nx %d; ny %d; nz %d;\nzTop %.6g;\nsphereLevel %d;\ngapLevel %d;\n"
+        % (mode, nx, ny, nz, height, m["sphereLevel"], m["gapLevel"]))
     (here / "system" / "runParameters").write_text(
         "// written by orifice.py setup %s\nendTime %g;\nwriteInterval %g;\n"
         "deltaT 1e-05;     // the first step; adjusted to maxCo\n"
         % (mode, m["end"], m["write"]))
-    write_prism_stl(here / "constant" / "triSurface" / "prism.stl")
+    write_prism_stl(here / "constant" / "triSurface" / "prism.stl", height)
     gapCell = m["dx"] / 2 ** m["gapLevel"]
     print(f"orifice ({mode}): cells of {m['dx'] * 1e3:g} mm, "
           f"{m['dx'] / 2 ** m['sphereLevel'] * 1e3:g} mm at the spheres, "
@@ -95,10 +100,10 @@ def setup(mode):
           "sides and spheres, areas below), laminar gas")
 
 
-def write_prism_stl(path):
+def write_prism_stl(path, height):
     """The prism's side walls and caps beyond the box, a closed surface."""
     v = [(0.0, 0.0), (SIDE, 0.0), (SIDE / 2, SIDE * math.sqrt(3) / 2)]
-    z0, z1 = -0.01, HEIGHT + 0.01
+    z0, z1 = -0.01, height + 0.01
     facets = []
     for i in range(3):
         (x0, y0), (x1, y1) = v[i], v[(i + 1) % 3]
@@ -116,6 +121,14 @@ def write_prism_stl(path):
                 f.write("      vertex %.9g %.9g %.9g\n" % p)
             f.write("    endloop\n  endfacet\n")
         f.write("endsolid sides\n")
+
+
+def mesh_height(case):
+    """The prism's height, from the case's system/meshParameters."""
+    for line in (case / "system" / "meshParameters").read_text().splitlines():
+        if line.startswith("zTop"):
+            return float(line.split()[1].rstrip(";"))
+    sys.exit(f"orifice.py: no zTop in {case}/system/meshParameters")
 
 
 def read_fo(name):
@@ -214,7 +227,7 @@ def results():
         sys.exit("orifice.py results: no inletP/outletP output in postProcessing")
     # p is kinematic and holds the gas's hydrostatic part: the prism
     # pressure drop is what the flow adds to rho g H
-    series = [(t, RHO * (pin[t][0] - pout[t][0]) - RHO * G * HEIGHT) for t in times]
+    series = [(t, RHO * (pin[t][0] - pout[t][0]) - RHO * G * mesh_height(here)) for t in times]
     with open(here / "postProcessing" / "pressureDrop.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["time", "dp"])
@@ -308,9 +321,11 @@ DROPS = {
     # members per position A-F (e 0.92, still air), end time of a still-air
     # and of an updraft run [s], their CFD steps [s] (still air: the gas
     # moves at the fine's speed, Courant 0.2 at 1e-4 s; updraft: 12 m/s
-    # through the orifice, Courant 0.5 at 2e-5 s on 0.5 mm cells)
+    # through the orifice, 19 m/s at its peak: Courant 0.8 at 2e-5 s on
+    # 0.5 mm cells). From F a fine bounces on sphere C for about 0.3 s
+    # before it finds the orifice: 0.5 s
     "smoke": dict(members=0, endStill=0.01, endUp=0.004, dtStill=1e-4, dtUp=2e-5),
-    "quick": dict(members=3, endStill=0.2, endUp=0.15, dtStill=1e-4, dtUp=2e-5),
+    "quick": dict(members=2, endStill=0.5, endUp=0.3, dtStill=1e-4, dtUp=2e-5),
     "full": dict(members=10, endStill=0.2, endUp=0.3, dtStill=5e-5, dtUp=1e-5),
 }
 
@@ -354,35 +369,125 @@ def write_dem_prism(path, z0=0.0, z1=0.090):
         f.write("endsolid prism\n")
 
 
+def make_run(name, dem_input, dem_vars, end, dt, updraft, info):
+    """runs/NAME from this case (its mesh in constant/polyMesh): the case
+    files, the DEM input and its variables (vars.in), the prism's DEM walls,
+    system/runParameters; run.info holds INFO."""
+    dst = here / "runs" / name
+    if dst.exists():
+        shutil.rmtree(dst)
+    for sub in ("system", "constant"):
+        shutil.copytree(here / sub, dst / sub)
+    shutil.copytree(here / "0.orig", dst / "0")
+    (dst / "postProcessing").mkdir()
+    shutil.copy(here / "DEM" / dem_input, dst / dem_input)
+    write_dem_prism(dst / "prism.stl")
+    (dst / "vars.in").write_text(f"# written by orifice.py: run {name}\n" + "".join(
+        f"variable {k} {'string' if isinstance(v, str) else 'equal'} {v}\n" for k, v in dem_vars.items()))
+    (dst / "system" / "runParameters").write_text(
+        f"// written by orifice.py: run {name}\n"
+        f"endTime {end:g};\ndeltaT {dt:g};\nwriteInterval {end:g};\nupdraft {updraft:g};\n")
+    (dst / "run.info").write_text("".join(f"{k}={v}\n" for k, v in info.items()))
+
+
 def make_drop_runs(mode):
-    """runs/NAME for every run of the mode, from this case (its mesh in
-    constant/polyMesh); prints the names, one a line."""
-    runs = drop_runs(mode)
+    """runs/NAME for every run of the mode; prints the names, one a line."""
     offsets = drop_offsets(DROPS[mode]["members"])
-    for r in runs:
-        dst = here / "runs" / r["name"]
-        if dst.exists():
-            shutil.rmtree(dst)
-        for sub in ("system", "constant"):
-            shutil.copytree(here / sub, dst / sub)
-        shutil.copytree(here / "0.orig", dst / "0")
-        (dst / "postProcessing").mkdir()
-        shutil.copy(here / "DEM" / "in.single", dst / "in.single")
-        write_dem_prism(dst / "prism.stl")
+    for r in drop_runs(mode):
         dx, dy = offsets[(r["position"], r["member"])]
         xmm, ymm = POSITIONS[r["position"]]
-        (dst / "vars.in").write_text(
-            f"# written by orifice.py drops {mode}: run {r['name']}\n"
-            f"variable K equal {K_STUDY}\nvariable e equal {r['e']}\n"
-            f"variable dt equal {DEM_DT}\nvariable advisorMode string warn\n"
-            f"variable x0 equal {xmm / 1000 + dx:.9g}\nvariable y0 equal {ymm / 1000 + dy:.9g}\n"
-            f"variable z0 equal {Z_DROP}\n")
-        (dst / "system" / "runParameters").write_text(
-            f"// written by orifice.py drops {mode}: run {r['name']}\n"
-            f"endTime {r['end']:g};\ndeltaT {r['dt']:g};\nwriteInterval {r['end']:g};\n"
-            f"updraft {r['updraft']:g};\n")
-        (dst / "run.info").write_text("".join(f"{k}={v}\n" for k, v in r.items()))
+        make_run(r["name"], "in.single",
+                 dict(K=K_STUDY, e=r["e"], dt=DEM_DT, advisorMode="warn",
+                      x0=f"{xmm / 1000 + dx:.9g}", y0=f"{ymm / 1000 + dy:.9g}", z0=Z_DROP),
+                 r["end"], r["dt"], r["updraft"], r)
         print(r["name"])
+
+
+# ---- multiParticle: 30 fines, still air and updraft -------------------------
+ARCH = {
+    # end time of the still-air and the updraft run [s], CFD steps as DROPS
+    "smoke": dict(endStill=0.005, endUp=0.002),
+    "quick": dict(endStill=0.6, endUp=0.2),
+    "full": dict(endStill=1.0, endUp=0.5),
+}
+# an arch: fines above the orifice, their count unchanged for ARCH_WINDOW
+ARCH_WINDOW = 0.05
+
+
+def make_arch_runs(mode):
+    a, d = ARCH[mode], DROPS[mode]
+    for name, u, end, dt in (("still", 0.0, a["endStill"], d["dtStill"]),
+                             ("updraft", 1.0, a["endUp"], d["dtUp"])):
+        make_run(name, "in.arch", dict(K=K_STUDY, e=0.95, dt=DEM_DT, advisorMode="warn"),
+                 end, dt, u, dict(name=name, updraft=u, end=end, dt=dt))
+        print(name)
+
+
+def arch_events(rows):
+    """(time an arch formed, time it collapsed) from (time, count above the
+    orifice) rows: formed when fines above the orifice keep their number for
+    ARCH_WINDOW, collapsed at the first later drop of the count."""
+    formed = collapsed = None
+    start = None
+    for k, (t, n) in enumerate(rows):
+        if formed is None:
+            if n > 0 and k > 0 and n == rows[k - 1][1]:
+                start = start if start is not None else rows[k - 1][0]
+                if t - start >= ARCH_WINDOW:
+                    formed = start
+            else:
+                start = None
+        elif collapsed is None and n < rows[k - 1][1]:
+            collapsed = t
+    return formed, collapsed
+
+
+def arch_results():
+    out = here / "postProcessing"
+    out.mkdir(exist_ok=True)
+    summary = []
+    runs = sorted((here / "runs").glob("*/run.info"))
+    if not runs:
+        sys.exit(f"orifice.py archResults: no runs in {here / 'runs'} (orifice.py arch makes them)")
+    for run in runs:
+        run = run.parent
+        missing = [f for f in ("count.csv", "above.csv", "below.csv", "contactForce.csv")
+                   if not (run / "postProcessing" / f).exists()]
+        if missing:
+            sys.exit(f"orifice.py archResults: run {run} has no postProcessing/{', '.join(missing)}"
+                     " (did demPimpleFoam run there? see its log.demPimpleFoam)")
+        count = read_csv_rows(run / "postProcessing" / "count.csv")
+        above = read_csv_rows(run / "postProcessing" / "above.csv")
+        below = read_csv_rows(run / "postProcessing" / "below.csv")
+        force = {round(float(r["time[s]"]), 9): r for r in
+                 read_csv_rows(run / "postProcessing" / "contactForce.csv")}
+        rows = []
+        with open(out / f"arch_{run.name}.csv", "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["time", "injected", "in_prism", "above_orifice", "passed",
+                        "contact_force", "contacts"])
+            for c, a, b in zip(count, above, below):
+                t = float(c["time[s]"])
+                fc = force.get(round(t, 9), {})
+                w.writerow([c["time[s]"], c["injectedCount"], c["inBedCount"], a["inBedCount"],
+                            b["inBedCount"], fc.get("F[N]", ""), fc.get("contacts", "")])
+                rows.append((t, int(a["inBedCount"])))
+        formed, collapsed = arch_events(rows)
+        last, passed = count[-1], below[-1]["inBedCount"]
+        summary.append(dict(run=run.name, end=rows[-1][0], injected=last["injectedCount"],
+                            in_prism=last["inBedCount"], above_orifice=rows[-1][1],
+                            passed=passed,
+                            arch_formed=f"{formed:.4f}" if formed is not None else "",
+                            arch_collapsed=f"{collapsed:.4f}" if collapsed is not None else ""))
+        print(f"{run.name}: at {rows[-1][0]:.3f} s {last['injectedCount']} injected, "
+              f"{last['inBedCount']} in the prism, {rows[-1][1]} above the orifice, "
+              f"{passed} passed (below the lower sensor); arch "
+              + (f"formed at {formed:.3f} s" if formed is not None else "not formed")
+              + (f", collapsed at {collapsed:.3f} s" if collapsed is not None else ""))
+    with open(out / "arch.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(summary[0]))
+        w.writeheader()
+        w.writerows(summary)
 
 
 def read_run_info(run):
@@ -411,10 +516,17 @@ def passage():
     out = here / "postProcessing"
     out.mkdir(exist_ok=True)
     runs = sorted((here / "runs").glob("*/run.info"))
+    if not runs:
+        sys.exit(f"orifice.py passage: no runs in {here / 'runs'} (orifice.py drops makes them)")
     rows, summary, drops = [], {}, []
     for info_path in runs:
         run = info_path.parent
         info = read_run_info(run)
+        missing = [f for f in ("trajectory.csv", "contactForce.csv")
+                   if not (run / "postProcessing" / f).exists()]
+        if missing:
+            sys.exit(f"orifice.py passage: run {run} has no postProcessing/{', '.join(missing)}"
+                     " (did demPimpleFoam run there? see its log.demPimpleFoam)")
         sensors = read_csv_rows(run / "postProcessing" / "sensors.csv") \
             if (run / "postProcessing" / "sensors.csv").exists() else []
         tPass = float(sensors[0]["passing_time[s]"]) if sensors else None
@@ -428,7 +540,7 @@ def passage():
         # below the sphere-centre plane (its narrowest section)
         below = [float(r["time"]) for r in traj if float(r["z"]) < Z_CENTRES]
         tAbove = below[0] if below else float("nan")
-        F = [(float(r["time[s]"]), float(r["F[N]"])) for r in force]
+        F = [(float(r["time[s]"]), float(r["F[N]"])) for r in force] or [(0.0, 0.0)]
         impulse, cumulative = 0.0, []
         for (t0, f0), (t1, f1) in zip([F[0]] + F[:-1], F):
             impulse += 0.5 * (f0 + f1) * (t1 - t0)
@@ -436,7 +548,7 @@ def passage():
         touching = [t for t, f in F if f > 0]
         pin, pout = dict(read_fo_in(run, "inletP")), dict(read_fo_in(run, "outletP"))
         times = sorted(set(pin) & set(pout))
-        dp = [(t, RHO * (pin[t][0] - pout[t][0]) - RHO * G * HEIGHT) for t in times]
+        dp = [(t, RHO * (pin[t][0] - pout[t][0]) - RHO * G * mesh_height(run)) for t in times]
         if info["e"] == 0.95:
             kind = "updraft" if info["updraft"] else "still"
             fmap = {round(t, 9): (f, c) for (t, f), c in zip(F, cumulative)}
@@ -498,16 +610,21 @@ def passage():
 
 if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
-    if cmd == "setup" and len(sys.argv) == 3 and sys.argv[2] in MODES:
-        setup(sys.argv[2])
+    if cmd == "setup" and len(sys.argv) in (3, 4) and sys.argv[2] in MODES:
+        setup(sys.argv[2], float(sys.argv[3]) if len(sys.argv) == 4 else HEIGHT)
     elif cmd == "results":
         results()
     elif cmd == "drops" and len(sys.argv) == 3 and sys.argv[2] in DROPS:
         make_drop_runs(sys.argv[2])
     elif cmd == "passage":
         passage()
+    elif cmd == "arch" and len(sys.argv) == 3 and sys.argv[2] in ARCH:
+        make_arch_runs(sys.argv[2])
+    elif cmd == "archResults":
+        arch_results()
     elif cmd == "check":
         sys.exit(0 if check() else 1)
     else:
-        sys.exit("usage: orifice.py setup MODE | results | check | drops MODE | passage"
+        sys.exit("usage: orifice.py setup MODE [H] | results | check | drops MODE | passage"
+                 " | arch MODE | archResults"
                  "   (MODE: smoke, quick, full)")

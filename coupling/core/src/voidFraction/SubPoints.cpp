@@ -178,18 +178,22 @@ std::vector<SubPoint> latticeSplit(double s)
     return pts;
 }
 
-//- Lattice spacing (in radii) for R/dx: dx/4, or dx/k with k = 16/(R/dx)
-//  rounded down once that would need more than 16 spacings per radius, and
-//  1/16 once R > 16 dx. R/dx is first rounded down to a multiple of 2^-32,
-//  so that cell volumes differing by round-off share one set. Rounding
-//  down makes the spacing at most 5e-10 (relative) larger than dx/k: a cell
-//  can lose, never gain, a lattice layer, and only where the offset is
-//  within that much of a face
+//- Lattice spacing (in radii) for R/dx: dx/k with k = 4, 2 or 1, the
+//  largest that keeps at most 16 spacings per radius, and 1/16 once
+//  R > 16 dx. k is a power of two so that the spacing also divides the
+//  halved and quartered cells of a refined (snappyHexMesh) mesh next to the
+//  centre cell, down to dx/k: an odd k (3) would give a half-size neighbour
+//  1 or 2 layers at random, k = 1 one point carrying 8 of its volumes.
+//  R/dx is first rounded down to a multiple of 2^-32, so that cell volumes
+//  differing by round-off share one set. Rounding down makes the spacing at
+//  most 5e-10 (relative) larger than dx/k: a cell can lose, never gain, a
+//  lattice layer, and only where the offset is within that much of a face
 double latticeSpacing(double radiusOverCell)
 {
     constexpr int perCell = 4, maxPerRadius = 16;
     const double q = std::ldexp(std::floor(std::ldexp(radiusOverCell, 32)), -32);
-    const int k = std::min(perCell, static_cast<int>(maxPerRadius / q));
+    int k = perCell;
+    while (k >= 1 && k * q > maxPerRadius) k /= 2;
     return k >= 1 ? 1.0 / (k * q) : 1.0 / maxPerRadius;
 }
 

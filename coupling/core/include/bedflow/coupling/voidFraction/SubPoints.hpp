@@ -24,9 +24,15 @@
 //            of a cell). For d_p <= dx it falls back to the divided set
 //            (fit there). Cap: at most 16 spacings per radius, about
 //            20 000 points (184 at R/dx = 0.75, 1 136 at 1.44, 8 504 at 3).
-//            Up to R = 4 dx the spacing is dx/4; beyond, dx/k with
-//            k = 16 dx/R rounded down (fewer points per cell); beyond
-//            R = 16 dx, R/16, which no longer divides dx.
+//            Up to R = 4 dx the spacing is dx/4; up to 8 dx, dx/2; up
+//            to 16 dx, dx (powers of two, so that the halved cells of a
+//            refined mesh next to the centre cell still hold whole layers
+//            down to the spacing); beyond R = 16 dx, R/16, which no longer
+//            divides dx. Halved cells next to the centre cell get at most
+//            1.08 of their volume up to R = 4 dx (two layers each); beyond,
+//            one layer, up to 1.37, and 8 when the centre sits on a
+//            half-cell plane (points on faces): on refined meshes keep R
+//            below 4 times the smallest cell the kernel reaches.
 //
 // Offsets are in units of the particle radius; shares sum to 1 exactly.
 #pragma once
