@@ -22,6 +22,7 @@
                                F_updraft.csv (trajectory, contact force) and
                                their prism pressure drops
   orifice.py arch MODE         multiParticle: runs/still and runs/updraft
+  orifice.py plots CASE        PNG plots of the case's CSV files (gnuplot)
   orifice.py archResults       multiParticle: postProcessing/arch_still.csv,
                                arch_updraft.csv (counts and contact force vs
                                time) and arch.csv (arch formed, collapsed)
@@ -539,7 +540,7 @@ def passage():
         # time above the orifice: until the fine's centre first drops
         # below the sphere-centre plane (its narrowest section)
         below = [float(r["time"]) for r in traj if float(r["z"]) < Z_CENTRES]
-        tAbove = below[0] if below else float("nan")
+        tAbove = below[0] if below else None
         F = [(float(r["time[s]"]), float(r["F[N]"])) for r in force] or [(0.0, 0.0)]
         impulse, cumulative = 0.0, []
         for (t0, f0), (t1, f1) in zip([F[0]] + F[:-1], F):
@@ -569,7 +570,7 @@ def passage():
             run=run.name, position=info["position"], member=info["member"], e=info["e"],
             updraft=info["updraft"], end=info["end"],
             passing_time=f"{tPass:.6f}" if tPass is not None else "",
-            time_above_orifice=f"{tAbove:.6f}",
+            time_above_orifice=f"{tAbove:.6f}" if tAbove is not None else "",
             first_contact=f"{touching[0]:.6f}" if touching else "",
             peak_contact_force=f"{max((f for t, f in F), default=0.0):.6g}",
             contact_impulse=f"{impulse:.6g}",
@@ -602,10 +603,66 @@ def passage():
             w.writerows(drops)
         for d in drops:
             if d["e"] == 0.95:
-                print(f"F, e 0.95, updraft {d['updraft']:g} m/s: above the orifice "
-                      f"{d['time_above_orifice']} s, passing time {d['passing_time'] or '-'} s, "
+                above = (f"{d['time_above_orifice']} s" if d["time_above_orifice"]
+                         else f"all the run ({d['end']:g} s)")
+                print(f"F, e 0.95, updraft {d['updraft']:g} m/s: above the orifice {above}, "
+                      f"passing time {d['passing_time'] or '-'} s, "
                       f"contact impulse {d['contact_impulse']} N s, prism pressure drop at "
                       f"{d['end']:g} s {d['dp_end']} Pa")
+
+
+def gnuplot(script, pngs):
+    """Runs a gnuplot script (pngcairo) and names the PNGs it wrote."""
+    import subprocess
+    if not shutil.which("gnuplot"):
+        sys.exit("orifice.py plots: gnuplot is not installed (etc/install-dependencies installs gnuplot-nox)")
+    head = ('set terminal pngcairo size 900,560 font ",11" noenhanced\n'
+            'set datafile separator ","\nset key outside right\nset grid\nset xlabel "time [s]"\n')
+    r = subprocess.run(["gnuplot"], input=head + script, text=True, capture_output=True)
+    if r.returncode != 0:
+        sys.exit(f"orifice.py plots: gnuplot failed: {r.stderr.strip()}")
+    print("plots: " + ", ".join(str(p) for p in pngs))
+
+
+def plots(case):
+    """PNG plots from the CSV files of singlePhase, singleParticle or
+    multiParticle."""
+    pp = here / "postProcessing"
+    if case == "singlePhase":
+        png = pp / "pressureDrop.png"
+        gnuplot(f'set output "{png}"\nset title "prism pressure drop, air only, 1 m/s (from 1 ms: the start-up transient is off scale)"\n'
+                f'set ylabel "dp [Pa]"\nset yrange [0:*]\n'
+                f'plot "{pp / "pressureDrop.csv"}" using 1:($1 > 0.001 ? $2 : NaN) with lines lw 2 title "dp"\n', [png])
+    elif case == "singleParticle":
+        kinds = [k for k in ("still", "updraft") if (pp / f"F_{k}.csv").exists()]
+        pngs = [pp / "F_height.png", pp / "F_speed.png", pp / "F_contact.png", pp / "F_pressureDrop.png"]
+        def each(col):
+            return ", ".join(f'"{pp / f"F_{k}.csv"}" using 1:{col} with lines lw 2 title "{k}"' for k in kinds)
+        gnuplot(f'set output "{pngs[0]}"\nset title "fine dropped from F, e 0.95: height"\n'
+                f'set ylabel "z [m]"\nset arrow from graph 0, first {Z_CENTRES} to graph 1, first {Z_CENTRES} nohead dt 2\n'
+                f'plot {each(4)}\nunset arrow\n'
+                f'set output "{pngs[1]}"\nset title "fine dropped from F, e 0.95: speed"\n'
+                f'set ylabel "speed [m/s]"\nplot {each(6)}\n'
+                f'set output "{pngs[2]}"\nset title "fine dropped from F, e 0.95: time integral of the contact force"\n'
+                f'set ylabel "impulse [N s]"\nplot {each(8)}\n'
+                f'set output "{pngs[3]}"\nset title "fine dropped from F, e 0.95: prism pressure drop"\n'
+                f'set ylabel "dp [Pa]"\nplot '
+                + ", ".join(f'"{pp / f"F_{k}_pressureDrop.csv"}" using 1:($1 > 0.001 ? $2 : NaN) with lines lw 2 title "{k}"'
+                            for k in kinds) + "\n", pngs)
+    elif case == "multiParticle":
+        kinds = [k for k in ("still", "updraft") if (pp / f"arch_{k}.csv").exists()]
+        pngs = [pp / "arch_counts.png", pp / "arch_contact.png"]
+        lines = ", ".join(f'"{pp / f"arch_{k}.csv"}" using 1:4 with lines lw 2 title "{k}: above the orifice", '
+                          f'"{pp / f"arch_{k}.csv"}" using 1:5 with lines dt 2 lw 2 title "{k}: passed"'
+                          for k in kinds)
+        gnuplot(f'set output "{pngs[0]}"\nset title "30 fines: above the orifice and passed"\n'
+                f'set ylabel "fines"\nplot {lines}\n'
+                f'set output "{pngs[1]}"\nset title "30 fines: contact force on the fines"\n'
+                f'set ylabel "force [N]"\nplot '
+                + ", ".join(f'"{pp / f"arch_{k}.csv"}" using 1:6 with lines lw 2 title "{k}"' for k in kinds)
+                + "\n", pngs)
+    else:
+        sys.exit(f"orifice.py plots: unknown case '{case}'. Allowed: singlePhase, singleParticle, multiParticle")
 
 
 if __name__ == "__main__":
@@ -622,9 +679,11 @@ if __name__ == "__main__":
         make_arch_runs(sys.argv[2])
     elif cmd == "archResults":
         arch_results()
+    elif cmd == "plots" and len(sys.argv) == 3:
+        plots(sys.argv[2])
     elif cmd == "check":
         sys.exit(0 if check() else 1)
     else:
         sys.exit("usage: orifice.py setup MODE [H] | results | check | drops MODE | passage"
-                 " | arch MODE | archResults"
+                 " | arch MODE | archResults | plots CASE"
                  "   (MODE: smoke, quick, full)")
