@@ -109,9 +109,20 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     smoothingLength(0),
     momentumCoupling("semiImplicit"),
     momentumForm("alphaGradP"),
+    pressureGradient("faceFlux"),
     fixedBedDensity(0)
 {
     readAdvisor();
+    pressureGradient = getOrDefault<word>("pressureGradient", "faceFlux");
+    if (pressureGradient != "faceFlux" && pressureGradient != "cellCentred")
+    {
+        FatalIOErrorInFunction(*this)
+            << "Unknown pressureGradient " << pressureGradient << " in "
+            << name().c_str() << ". Valid types are: faceFlux (default: the"
+            << " face fluxes of the pressure equation, for orthogonal meshes),"
+            << " cellCentred (the cell gradient, for non-orthogonal meshes)"
+            << exit(FatalIOError);
+    }
 
     if (!(rhoGas > 0))
     {
@@ -122,7 +133,7 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
 
     if (particles == "none")
     {
-        checkKeys(*this, wordList({"particles", "rhoGas", "advisor"}));
+        checkKeys(*this, wordList({"particles", "rhoGas", "advisor", "pressureGradient"}));
         return;
     }
     if (particles != "fixedBed" && particles != "liggghts")
@@ -138,11 +149,11 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
         particles == "fixedBed"
       ? wordList
         ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed",
-          "momentumForm", "advisor"})
+          "momentumForm", "advisor", "pressureGradient"})
       : wordList
         ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed",
           "liggghts", "smoothingLength", "momentumCoupling", "momentumForm",
-          "advisor"})
+          "advisor", "pressureGradient"})
     );
     momentumForm = getOrDefault<word>("momentumForm", "alphaGradP");
     if (momentumForm != "alphaGradP" && momentumForm != "gradP")

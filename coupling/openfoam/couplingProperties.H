@@ -42,6 +42,14 @@ Description
                                     // pressure-gradient force) | gradP (the
                                     // gas feels -grad p, particles drag/alpha_f
                                     // and buoyancy); docs/coupling.md
+    pressureGradient faceFlux;      // optional: faceFlux (default; DPMFoam's:
+                                    // the gas velocity corrected with the
+                                    // pressure equation's face fluxes, which
+                                    // balance pressure and forces face by
+                                    // face; diverges on non-orthogonal
+                                    // meshes) | cellCentred (pimpleFoam's
+                                    // cell gradient; for non-orthogonal
+                                    // meshes); docs/coupling.md
     advisor                         // optional: what each check does when it
     {                               // fails: refuse | warn | off
         responseTime refuse;        // CFD step > particle response time
@@ -102,6 +110,16 @@ public:
     bool gradPForm() const
     {
         return momentumForm == "gradP";
+    }
+
+    //- faceFlux (default) or cellCentred: how grad p enters the gas
+    //  velocity in the momentum predictor and corrector
+    word pressureGradient;
+
+    //- True for cellCentred
+    bool cellPressureGradient() const
+    {
+        return pressureGradient == "cellCentred";
     }
 
     //- Fixed-bed particle file (empty without a fixed bed)

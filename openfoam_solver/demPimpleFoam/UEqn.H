@@ -12,10 +12,13 @@
 // at the start of the step, which the particles' forces then use as well.
 // The explicit forces enter as face fluxes (phiForces) so that pressure and
 // forces balance face by face, as in DPMFoam.
-// Known issue: this face-flux form diverges within a few steps on strongly
-// non-orthogonal meshes (a sheared box, the O-grid); correcting U with the
-// cell gradient alpha_f grad(p) instead is stable there but made 1 and 2
-// ranks differ by 1e-6 on the ergun case (see issue 5's notes).
+// This face-flux form (pressureGradient faceFlux, the default) diverges
+// within a few steps on non-orthogonal meshes: a box sheared by 6 degrees
+// blows up in 5 steps, where pimpleFoam runs. The culprit is the velocity
+// corrector's reconstruct of the pressure flux (the predictor's is
+// harmless). pressureGradient cellCentred corrects U with the cell
+// gradient alpha_f grad p instead and runs there; it loses the face-by-face
+// balance of pressure and forces (docs/coupling.md).
 
 if (bed)
 {
@@ -65,14 +68,29 @@ surfaceScalarField phiForces
     fvc::flux(rAU*KdUpExplicit) + alphapf*rAUf*(g & mesh.Sf())
 );
 
+// pressureGradient cellCentred: the cell gradient, alpha_f grad p
+// (alphaGradP) or grad p (gradP), as pimpleFoam's -grad p; the forces stay
+// face fluxes
+auto cellGradP = [&]() -> tmp<volVectorField>
+{
+    return coupling.gradPForm() ? fvc::grad(p) : alphaf*fvc::grad(p);
+};
+
 if (pimple.momentumPredictor())
 {
-    solve
-    (
-        UEqn
-     ==
-        fvc::reconstruct(phiForces/rAUf - alphapf*fvc::snGrad(p)*mesh.magSf())
-    );
+    if (coupling.cellPressureGradient())
+    {
+        solve(UEqn == fvc::reconstruct(phiForces/rAUf) - cellGradP());
+    }
+    else
+    {
+        solve
+        (
+            UEqn
+         ==
+            fvc::reconstruct(phiForces/rAUf - alphapf*fvc::snGrad(p)*mesh.magSf())
+        );
+    }
 
     fvOptions.correct(U);
 }

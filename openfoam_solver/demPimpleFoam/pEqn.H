@@ -47,7 +47,14 @@ while (pimple.correctNonOrthogonal())
 
         p.relax();
 
-        U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaff)/rAUf);
+        if (coupling.cellPressureGradient())
+        {
+            U = HbyA + rAU*(fvc::reconstruct(phiForces/rAUf) - cellGradP());
+        }
+        else
+        {
+            U = HbyA + rAU*fvc::reconstruct((phiForces - pEqn.flux()/alphaff)/rAUf);
+        }
         U.correctBoundaryConditions();
         fvOptions.correct(U);
     }

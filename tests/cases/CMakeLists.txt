@@ -201,3 +201,9 @@ add_test(NAME case.orifice.multiParticle.momentumExchange
 set_tests_properties(case.orifice.multiParticle.smoke PROPERTIES LABELS "case" TIMEOUT 600)
 set_tests_properties(case.orifice.multiParticle.momentumExchange PROPERTIES LABELS "case"
     DEPENDS case.orifice.multiParticle.smoke)
+
+# pressureGradient cellCentred on a non-orthogonal mesh (6 degrees): runs,
+# and agrees with OpenFOAM's pimpleFoam there (2e-3)
+add_test(NAME case.coupling.nonOrthogonalCellCentred
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonorthogonal.sh ${CASE_WORK}/nonOrthogonal)
+set_tests_properties(case.coupling.nonOrthogonalCellCentred PROPERTIES LABELS "case" TIMEOUT 300)

@@ -473,6 +473,7 @@ def walls_stl(patch="walls", out="walls.stl"):
     get = lambda key: int(block.split(key)[1].split(";")[0])
     start, n = get("startFace"), get("nFaces")
     groups = {}
+    tris = []
     for f in faces[start:start + n]:
         P = [pts[k] for k in f]
         lo = [min(q[a] for q in P) for a in range(3)]
@@ -480,7 +481,16 @@ def walls_stl(patch="walls", out="walls.stl"):
         ext = [hi[a] - lo[a] for a in range(3)]
         axis = min(range(3), key=lambda a: ext[a])
         if len(f) != 4 or ext[axis] > 1e-9 * max(ext):
-            sys.exit(f"walls: face {f} of patch {patch} is not an axis-aligned rectangle")
+            # not an axis-aligned rectangle (the O-grid's curved walls): the
+            # face as a fan of triangles, outward as OpenFOAM orders it
+            for k in range(1, len(P) - 1):
+                a, b, c3 = P[0], P[k], P[k + 1]
+                e1 = [b[i] - a[i] for i in range(3)]
+                e2 = [c3[i] - a[i] for i in range(3)]
+                nv = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]]
+                ln = math.sqrt(sum(x * x for x in nv)) or 1.0
+                tris.append(([x / ln for x in nv], list(a), list(b), list(c3)))
+            continue
         # outward normal of the face (OpenFOAM: points out of the domain)
         e1 = [P[1][a] - P[0][a] for a in range(3)]
         e2 = [P[2][a] - P[1][a] for a in range(3)]
@@ -503,7 +513,6 @@ def walls_stl(patch="walls", out="walls.stl"):
                 out.append(list(r))
         return out
 
-    tris = []
     for (axis, sign, c), rects in groups.items():
         rects = merge(merge(rects, 2, 3), 0, 1)
         u, v = (axis + 1) % 3, (axis + 2) % 3
@@ -526,7 +535,8 @@ def walls_stl(patch="walls", out="walls.stl"):
         lines.append("    endloop\n  endfacet")
     lines.append("endsolid walls")
     (here / out).write_text("\n".join(lines) + "\n")
-    print(f"walls: {n} faces of patch {patch} merged into {len(tris) // 2} rectangles ({len(tris)} triangles) in {out}")
+    print(f"walls: {n} faces of patch {patch} as {len(tris)} triangles in {out} (axis-aligned faces merged"
+          " into rectangles)")
 
 
 # ---- bed -------------------------------------------------------------------------
