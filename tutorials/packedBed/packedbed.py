@@ -276,8 +276,8 @@ def box_mesh(zTop, n):
 // A box of {n} x {n} x {nz} cubic cells around the column; topoSet and
 // subsetMesh then keep the cells whose centre lies inside the diffuser cone
 // or the column (topoSetDict): a stair-stepped, orthogonal mesh. (An O-grid,
-// ../packedbed.py block_mesh, is what this case should use; demPimpleFoam
-// diverges on non-orthogonal cells, see docs/packed-bed.md.)
+// ../packedbed.py block_mesh, is what this case should use; it needs
+// pressureGradient cellCentred and a smoothed fixed bed, see docs/packed-bed.md.)
 vertices
 (
 {chr(10).join(f"    ({x:.9g} {y:.9g} {z:.9g})" for x, y, z in v)}
@@ -419,7 +419,8 @@ def setup(case, mode, mesh="box"):
     print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
     print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
           f"{nzMesh} layers; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4).")
-    print("  Not the O-grid this case should have: demPimpleFoam diverges on non-orthogonal meshes (docs/packed-bed.md)")
+    print("  Not the O-grid this case should have: on it the fixed bed's 12 mm beads overfill the cone's small cells"
+          " (fixed beds have no void-fraction smoothing yet; docs/packed-bed.md)")
     print(f"- bed beads poured with stiffer springs (12 mm: 8e4, 8 mm: 5e4, alumina 4000 N/m) so the heavy steel")
     print(f"  beads overlap < 5 %; the bed is then frozen. Gas: {flow:.4g} m3/s (u_f {c['uf']} m/s)")
 
