@@ -110,7 +110,8 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     momentumCoupling("semiImplicit"),
     momentumForm("alphaGradP"),
     pressureGradient("faceFlux"),
-    fixedBedDensity(0)
+    fixedBedDensity(0),
+    fixedBedSmoothingLength(0)
 {
     readAdvisor();
     pressureGradient = getOrDefault<word>("pressureGradient", "faceFlux");
@@ -217,9 +218,17 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     if (particles == "fixedBed" || found("fixedBed"))
     {
         const dictionary& bed = subDict("fixedBed");
-        checkKeys(bed, wordList({"file", "density"}));
+        checkKeys(bed, wordList({"file", "density", "smoothingLength"}));
         fixedBedFile = bed.get<fileName>("file");
         fixedBedDensity = bed.getOrDefault<scalar>("density", 0);
+        fixedBedSmoothingLength = bed.getOrDefault<scalar>("smoothingLength", 0);
+        if (!(fixedBedSmoothingLength >= 0))
+        {
+            FatalIOErrorInFunction(bed)
+                << "smoothingLength " << fixedBedSmoothingLength << " in "
+                << bed.name().c_str() << " is not allowed: it must be >= 0 [m]"
+                << " (0: off)" << exit(FatalIOError);
+        }
         if (!(fixedBedDensity >= 0))
         {
             FatalIOErrorInFunction(bed)

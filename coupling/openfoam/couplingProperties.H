@@ -21,7 +21,9 @@ Description
     {                               // for fixedBed, optional for liggghts)
         file        "constant/bed.csv"; // header, then x,y,z,d [m] per line
         density     1106;           // optional [kg/m3]: the advisor then
-    }                               // reports gas force / bed weight
+                                    // reports gas force / bed weight
+        smoothingLength 0;          // optional [m]: spread each bead over a
+    }                               // sphere of this radius (0: off)
     liggghts                        // for particles liggghts
     {
         inputScript "in.liggghts";  // DEM input script, relative to the case
@@ -127,6 +129,11 @@ public:
 
     //- Density of the fixed bed's beads [kg/m3]; 0 when not given
     scalar fixedBedDensity;
+
+    //- Radius of the sphere over which each bead's volume and drag are
+    //  spread, when larger than the bead [m]; 0: off. For beds in cells
+    //  smaller than their beads (the O-grid's cone)
+    scalar fixedBedSmoothingLength;
 
     //- DEM input script, relative to the case (particles liggghts)
     fileName demInputScript;

@@ -16,13 +16,14 @@ namespace
 //- Per bead: its radius over the size of the cell holding its centre, the
 //  same on every rank, since every rank locates every bead's points (the
 //  sets must agree). A bead whose centre lies outside the mesh (a periodic
-//  image straddling a side) takes the smallest of the ranks' cells nearest
-//  to its centre.
+//  image straddling a side) takes the size of the cell nearest to its
+//  centre over all ranks. The kernel radius is the bead's, or L if larger.
 Foam::scalarList spreadRadiusOverCell
 (
     const Foam::fvMesh& mesh,
     const Foam::UList<Foam::point>& centres,
-    const Foam::UList<Foam::scalar>& diameters
+    const Foam::UList<Foam::scalar>& diameters,
+    const Foam::scalar L
 )
 {
     using namespace Foam;
@@ -71,7 +72,7 @@ Foam::scalarList spreadRadiusOverCell
     forAll(centres, i)
     {
         const scalar dx = nHolding[i] > 0 ? cellSize[i]/nHolding[i] : nearestSize[i];
-        radiusOverCell[i] = 0.5*diameters[i]/dx;
+        radiusOverCell[i] = max(0.5*diameters[i], L)/dx;
     }
     return radiusOverCell;
 }
@@ -133,7 +134,7 @@ Foam::bedflow::fixedBed::fixedBed
     const scalarList radiusOverCell
     (
         model == ::bedflow::coupling::VoidFractionModel::spread
-      ? spreadRadiusOverCell(mesh, centres, diameters)
+      ? spreadRadiusOverCell(mesh, centres, diameters, props.fixedBedSmoothingLength)
       : scalarList(centres.size(), 0.0)
     );
 
@@ -142,7 +143,8 @@ Foam::bedflow::fixedBed::fixedBed
     forAll(centres, particlei)
     {
         const point& c = centres[particlei];
-        const scalar r = 0.5*diameters[particlei];
+        // the kernel: the bead, or a sphere of radius smoothingLength
+        const scalar r = max(0.5*diameters[particlei], props.fixedBedSmoothingLength);
         for
         (
             const auto& sp
@@ -169,6 +171,25 @@ Foam::bedflow::fixedBed::fixedBed
     // A particle's shares must be found exactly once over all ranks
     Pstream::listCombineGather(placed, plusEqOp<scalar>());
     Pstream::listCombineScatter(placed);
+    // A smoothing kernel reaching beyond a wall gives its points there to
+    // the others, so that each bead's volume and drag are conserved (beads
+    // left out of the mesh as a whole stay out). Without smoothing the
+    // shares stay as they are: a bead cut by the mesh's side is a periodic
+    // image's part (tutorials/validation/ergun writes them).
+    if (props.fixedBedSmoothingLength > 0)
+    {
+        forAll(cellParticles_, celli)
+        {
+            forAll(cellParticles_[celli], k)
+            {
+                cellShares_[celli][k] /= placed[cellParticles_[celli][k]];
+            }
+        }
+        forAll(placed, i)
+        {
+            if (placed[i] > 0) placed[i] = 1;
+        }
+    }
     scalar lostVolume = 0;
     forAll(placed, i)
     {
@@ -197,6 +218,7 @@ Foam::bedflow::fixedBed::fixedBed
 
     Info<< "fixedBed: " << nParticles_ << " particles from " << file
         << ", void-fraction model " << props.voidFraction
+        << ", smoothingLength " << props.fixedBedSmoothingLength << " m"
         << ", drag law " << props.dragLaw << nl;
     if (nOutside_)
     {

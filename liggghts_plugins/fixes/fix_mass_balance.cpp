@@ -112,9 +112,9 @@ void FixMassBalance::removeEscaped()
     {
         escapedMass_ += massAll;
         escapedCount_ += countAll;
-        bigint nlocal = atom->nlocal, natoms = 0;
-        MPI_Allreduce(&nlocal, &natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-        atom->natoms = natoms;
+        // less the deleted ones only: recounting from nlocal would hide an
+        // atom LIGGGHTS lost through a box face (its lost-atoms check)
+        atom->natoms -= countAll;
         if (atom->map_style)
         {
             atom->nghost = 0;

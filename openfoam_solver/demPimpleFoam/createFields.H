@@ -27,13 +27,25 @@ Info<< "Reading constant/couplingProperties\n" << endl;
 Foam::bedflow::couplingProperties coupling(mesh);
 
 // Void fraction alpha_f (1 where no particles), its face values, and the
-// gas volume flux alpha_f phi
+// gas volume flux alpha_f phi. On an inlet (a patch other than a wall whose
+// U is fixed) alpha_f is 1: the gas arrives from outside the bed, so the
+// inflow U prescribes is the gas's volume flow (a flowRateInletVelocity of
+// Q gives Q, not alpha_f Q when particles sit in the inlet cells). Other
+// patches: zero gradient.
+wordList alphafPatchTypes(mesh.boundary().size(), zeroGradientFvPatchScalarField::typeName);
+forAll(mesh.boundary(), patchi)
+{
+    if (!isA<wallFvPatch>(mesh.boundary()[patchi]) && U.boundaryField()[patchi].fixesValue())
+    {
+        alphafPatchTypes[patchi] = fixedValueFvPatchScalarField::typeName;
+    }
+}
 volScalarField alphaf
 (
     IOobject("voidFraction", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
     mesh,
     dimensionedScalar("one", dimless, 1.0),
-    zeroGradientFvPatchScalarField::typeName
+    alphafPatchTypes
 );
 
 // Drag coefficient per unit gas mass Kd = K_sl/rho_f [1/s], total and per

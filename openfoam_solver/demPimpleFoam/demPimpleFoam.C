@@ -31,6 +31,7 @@ Description
 #include "fvCFD.H"
 #include "singlePhaseTransportModel.H"
 #include "PhaseIncompressibleTurbulenceModel.H"
+#include "wallFvPatch.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
 #include "couplingProperties.H"

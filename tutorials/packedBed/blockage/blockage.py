@@ -43,7 +43,7 @@ HALF, Z_TOP, DX = 0.012, 0.080, 0.004          # box half width, height, cell [m
 Z_BED0, Z_BED1 = 0.016, 0.046                  # the bed's grid and top [m]
 D_BED, RHO_BED = 0.003, 2500.0
 RHO_FINE, UF, V_INJECT, IMPACT = 1369.0, 1.5, 2.0, 2.5
-RATE, INJECT_STOP, END, CFD_DT = 25000.0, 0.12, 0.12, 1e-4
+RATE, INJECT_STOP, END, CFD_DT = 25000.0, 0.115, 0.12, 1e-4
 AREAS = [0.0, Z_BED0, 0.026, 0.036, Z_BED1, Z_TOP]
 TAPS = [Z_BED0, 0.026, 0.036, Z_BED1]
 
@@ -67,6 +67,7 @@ def bed():
     vol = (2 * HALF) ** 2 * (Z_BED1 - Z_BED0)
     n = math.ceil(1.15 * 0.6 * vol / (math.pi / 6 * D_BED ** 3))
     subs = {"@HALF@": f"{HALF:g}", "@Z_TOP@": f"{Z_TOP:g}", "@Z_BED0@": f"{Z_BED0:g}",
+            "@HALF_BOX@": f"{HALF + 0.002:g}", "@Z_TOP_BOX@": f"{Z_TOP + 0.01:g}",
             "@Z_BED1@": f"{Z_BED1:g}", "@D_BED@": f"{D_BED:g}", "@RHO_BED@": f"{RHO_BED:g}",
             "@K_POUR@": "5000", "@DT_POUR@": "9e-6", "@SKIN_POUR@": "0.001",
             "@FEED_POUR@": f"{HALF - D_BED / 2 - 1e-4:.6g}", "@Z_BED0_FEED@": "0.05",
@@ -122,7 +123,12 @@ def make(run, ratio, mode="quick"):
     (dst / "constant" / "bed.csv").write_text(
         "x,y,z,d\n" + "".join(f"{x:.10g},{y:.10g},{z:.10g},{2 * r:.10g}\n" for (x, y, z, r) in beads))
     lines = ["LIGGGHTS data file: the frozen bed (blockage.py make)", "", f"{len(beads)} atoms", "3 atom types", "",
-             f"-{HALF} {HALF} xlo xhi", f"-{HALF} {HALF} ylo yhi", f"0 {Z_TOP} zlo zhi", "", "Atoms", ""]
+             # the box reaches past the side walls and the outlet plane: a fine
+             # is never lost through a box face unseen (the outlet deletes and
+             # counts it; LIGGGHTS would drop it silently once the outlet fix
+             # resets the atom count)
+             f"-{HALF + 0.002:g} {HALF + 0.002:g} xlo xhi", f"-{HALF + 0.002:g} {HALF + 0.002:g} ylo yhi",
+             f"-0.002 {Z_TOP + 0.01:g} zlo zhi", "", "Atoms", ""]
     lines += [f"{k + 1} 1 {2 * r:.10g} {RHO_BED:g} {x:.10g} {y:.10g} {z:.10g}" for k, (x, y, z, r) in enumerate(beads)]
     (dst / "bed.data").write_text("\n".join(lines) + "\n")
     (dst / "geometry.in").write_text(
