@@ -90,7 +90,9 @@ def setup(mode, height=HEIGHT):
         "// written by orifice.py setup %s\nendTime %g;\nwriteInterval %g;\n"
         "deltaT 1e-05;     // the first step; adjusted to maxCo\n"
         % (mode, m["end"], m["write"]))
-    write_prism_stl(here / "constant" / "triSurface" / "prism.stl", height)
+    # beyond the box's bottom and top, so that it cuts only its sides
+    write_prism_stl(here / "constant" / "triSurface" / "prism.stl", -0.01, height + 0.01,
+                    caps=True, solid="sides")
     gapCell = m["dx"] / 2 ** m["gapLevel"]
     print(f"orifice ({mode}): cells of {m['dx'] * 1e3:g} mm, "
           f"{m['dx'] / 2 ** m['sphereLevel'] * 1e3:g} mm at the spheres, "
@@ -101,27 +103,29 @@ def setup(mode, height=HEIGHT):
           "sides and spheres, areas below), laminar gas")
 
 
-def write_prism_stl(path, height):
-    """The prism's side walls and caps beyond the box, a closed surface."""
+def write_prism_stl(path, z0, z1, caps, solid):
+    """The prism's three side walls from z0 to z1 as an STL, outward normals;
+    with caps also its bottom and top (a closed surface, for snappyHexMesh;
+    LIGGGHTS takes the open one)."""
     v = [(0.0, 0.0), (SIDE, 0.0), (SIDE / 2, SIDE * math.sqrt(3) / 2)]
-    z0, z1 = -0.01, height + 0.01
     facets = []
     for i in range(3):
         (x0, y0), (x1, y1) = v[i], v[(i + 1) % 3]
         n = (y1 - y0, -(x1 - x0), 0.0)
         a, b, c, d = (x0, y0, z0), (x1, y1, z0), (x1, y1, z1), (x0, y0, z1)
         facets += [(n, (a, b, c)), (n, (a, c, d))]
-    facets.append(((0, 0, -1), tuple((x, y, z0) for x, y in reversed(v))))
-    facets.append(((0, 0, 1), tuple((x, y, z1) for x, y in v)))
+    if caps:
+        facets.append(((0, 0, -1), tuple((x, y, z0) for x, y in reversed(v))))
+        facets.append(((0, 0, 1), tuple((x, y, z1) for x, y in v)))
     with open(path, "w") as f:
-        f.write("solid sides\n")
+        f.write(f"solid {solid}\n")
         for n, tri in facets:
             ln = math.sqrt(sum(c * c for c in n))
             f.write("  facet normal %g %g %g\n    outer loop\n" % tuple(c / ln for c in n))
             for p in tri:
                 f.write("      vertex %.9g %.9g %.9g\n" % p)
             f.write("    endloop\n  endfacet\n")
-        f.write("endsolid sides\n")
+        f.write(f"endsolid {solid}\n")
 
 
 def mesh_height(case):
@@ -353,23 +357,6 @@ def drop_offsets(members):
             for pos in POSITIONS for m in range(max(members, 1))}
 
 
-def write_dem_prism(path, z0=0.0, z1=0.090):
-    """The prism's three side walls for LIGGGHTS (open top and bottom)."""
-    v = [(0.0, 0.0), (SIDE, 0.0), (SIDE / 2, SIDE * math.sqrt(3) / 2)]
-    with open(path, "w") as f:
-        f.write("solid prism\n")
-        for i in range(3):
-            (x0, y0), (x1, y1) = v[i], v[(i + 1) % 3]
-            n = math.hypot(y1 - y0, x1 - x0)
-            quad = [(x0, y0, z0), (x1, y1, z0), (x1, y1, z1), (x0, y0, z1)]
-            for tri in ((0, 1, 2), (0, 2, 3)):
-                f.write("  facet normal %g %g 0\n    outer loop\n" % ((y1 - y0) / n, -(x1 - x0) / n))
-                for k in tri:
-                    f.write("      vertex %.9g %.9g %.9g\n" % quad[k])
-                f.write("    endloop\n  endfacet\n")
-        f.write("endsolid prism\n")
-
-
 def make_run(name, dem_input, dem_vars, end, dt, updraft, info):
     """runs/NAME from this case (its mesh in constant/polyMesh): the case
     files, the DEM input and its variables (vars.in), the prism's DEM walls,
@@ -382,7 +369,8 @@ def make_run(name, dem_input, dem_vars, end, dt, updraft, info):
     shutil.copytree(here / "0.orig", dst / "0")
     (dst / "postProcessing").mkdir()
     shutil.copy(here / "DEM" / dem_input, dst / dem_input)
-    write_dem_prism(dst / "prism.stl")
+    # the DEM's walls: 0.090 high (the study's 0.070 and its 0.020), open
+    write_prism_stl(dst / "prism.stl", 0.0, 0.090, caps=False, solid="prism")
     (dst / "vars.in").write_text(f"# written by orifice.py: run {name}\n" + "".join(
         f"variable {k} {'string' if isinstance(v, str) else 'equal'} {v}\n" for k, v in dem_vars.items()))
     (dst / "system" / "runParameters").write_text(
