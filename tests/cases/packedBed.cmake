@@ -13,6 +13,14 @@ foreach(c case1 case2 case3 case4 case5)
                          FIXTURES_SETUP packedBed_${c}_smoke)
 endforeach()
 
+# Case 2's smoke on the O-grid (BEDFLOW_MESH=ogrid: voidFraction spread, the
+# fixed bed smoothed, pressureGradient cellCentred, from constant/meshCoupling):
+# that path runs and its outputs pass the same checks
+add_test(NAME case.packedBed.case2.ogridSmoke
+         COMMAND ${CMAKE_COMMAND} -E env BEDFLOW_MESH=ogrid
+                 bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh case2 ${CASE_WORK}/packedBed/case2-ogrid-smoke)
+set_tests_properties(case.packedBed.case2.ogridSmoke PROPERTIES LABELS "case" TIMEOUT 900)
+
 # ParaView (pvpython under Xvfb) on the finished case-2 smoke run: reads
 # holdUp, checks it against fines.csv, saves a PNG; skipped (77) when
 # ParaView is not installed (./Alltest --no-paraview)

@@ -15,9 +15,12 @@
                                      pressureDrop.csv from the raw outputs
   packedbed.py plots                 postProcessing/holdUp.png, pressureDrop.png (gnuplot)
   packedbed.py check                 mass balance and CSV headers (exit 1 if wrong)
-  packedbed.py fractions CASEDIR...  share of the injected fines held in area 2
-                                     and carried above it, per case
-  packedbed.py ordering CASEDIR...   the study's ordering of cases 1-3 on those
+  packedbed.py fractions [--time T] CASEDIR...
+                                     share of the injected fines held in area 2
+                                     and carried above it, per case, at the end
+                                     of each run or at time T [s]
+  packedbed.py ordering [--time T] CASEDIR...
+                                     the study's ordering of cases 1-3 on those
                                      shares (exit 1 if a check fails)
 
 Geometry (z up, origin at the bottom of the diffuser): conical diffuser
@@ -212,18 +215,7 @@ def block_mesh(zs, nz, m):
             ang = math.pi / 2 * (k + 1)
             edges.append(f"arc {8*L+4+k} {8*L+4+(k+1)%4} ({r*math.cos(ang):.9g} {r*math.sin(ang):.9g} {z:.9g})")
     vtxt = "\n".join(f"    ({x:.9g} {y:.9g} {z:.9g})" for x, y, z in verts)
-    return f"""/*--------------------------------*- C++ -*----------------------------------*\\
-  bedflow tutorial: packedBed (written by ../packedbed.py setup; do not edit)
-\\*---------------------------------------------------------------------------*/
-FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       dictionary;
-    object      blockMeshDict;
-}}
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
+    return HEADER.format(obj="blockMeshDict") + f"""
 // O-grid of the diffuser cone (r 0.020 -> 0.050 over z 0 -> {Z_CONE}) and
 // the column (r 0.050) up to z = {zs[-1]:.5g}: a square core (half side 0.45 r)
 // and four outer blocks whose outer edges are circular arcs. A polar grid
@@ -323,6 +315,8 @@ def setup(case, mode, mesh="box"):
     if case not in CASES or mode not in MODES:
         sys.exit(f"packedbed.py setup: unknown case '{case}' or mode '{mode}'. "
                  f"Cases: {', '.join(CASES)}; modes: {', '.join(MODES)}")
+    if mesh not in ("box", "ogrid"):
+        sys.exit(f"packedbed.py setup: BEDFLOW_MESH '{mesh}' is not allowed: unset (the stair-stepped mesh) or 'ogrid'")
     c, m = CASES[case], dict(MODES[mode])
     m["Kf"], m["demDt"] = fines_contact(c, m["cfdDt"])
     stretch = os.environ.get("BEDFLOW_END_TIME")
@@ -388,9 +382,7 @@ def setup(case, mode, mesh="box"):
           f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
-    (here / "constant" / "smoothing").write_text(
-        "// one core cell of the O-grid [m] (written by ../packedbed.py setup)\n"
-        f"smoothingLength {dx:.4g};\n")
+    (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx))
     env = {"CASE": case, "MODE": mode, "AREAS": v["areas"], "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
     print(f"=== {case} ({mode} mode): what differs from the study (spec section 2) ===")
@@ -417,12 +409,38 @@ def setup(case, mode, mesh="box"):
     print(f"- DEM: fines spring K = {m['Kf']:g} N/m (deck: {c['Kdeck']:g}) with dt = {m['demDt']:g} s (deck: 1e-5, "
           f"1-2 steps per contact, refused by the advisor); 20 steps per fine-fine contact and <= 5 % overlap")
     print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
-    print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
-          f"{nzMesh} layers; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4).")
-    print("  Not the O-grid this case should have: on it the fixed bed's 12 mm beads overfill the cone's small cells"
-          " (fixed beds have no void-fraction smoothing yet; docs/packed-bed.md)")
+    if mesh == "ogrid":
+        print(f"- CFD: O-grid (BEDFLOW_MESH=ogrid; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4);"
+              " voidFraction spread, fixed bed smoothed over 8 mm,")
+        print("  pressureGradient cellCentred (constant/meshCoupling). Not yet the default: run only to 0.05 s so far,"
+              " and its fines' smoothing costs more (docs/packed-bed.md)")
+    else:
+        print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
+              f"{nzMesh} layers; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4).")
+        print("  Not the O-grid the study has (BEDFLOW_MESH=ogrid: its P1 is Ergun's, the stepped mesh's is lower:"
+              " gas bypasses the bed along the stepped wall; docs/packed-bed.md)")
     print(f"- bed beads poured with stiffer springs (12 mm: 8e4, 8 mm: 5e4, alumina 4000 N/m) so the heavy steel")
     print(f"  beads overlap < 5 %; the bed is then frozen. Gas: {flow:.4g} m3/s (u_f {c['uf']} m/s)")
+
+
+def mesh_coupling(mesh, dx):
+    """constant/meshCoupling, included by couplingProperties: the coupling
+    settings that depend on the gas mesh. dx: the stair-stepped mesh's cell
+    (the O-grid's core cell) [m]."""
+    head = ("// The coupling settings of this gas mesh (written by ../packedbed.py setup;\n"
+            "// included at the top of couplingProperties, whose keys override these)\n"
+            f"smoothingLength {dx:.4g};   // fines: volume and drag spread over one cell [m]\n")
+    if mesh == "ogrid":
+        return head + (
+            "voidFraction    spread;     // beads over the cells they overlap: the cone's cells are smaller than\n"
+            "                            // the 12 mm diffuser beads (fines: as divided)\n"
+            "pressureGradient cellCentred;   // the O-grid's cells are not orthogonal: faceFlux diverges\n"
+            "                                // there (docs/coupling.md)\n"
+            "fixedBed\n{\n"
+            "    smoothingLength 0.008;  // each bead over a 16 mm sphere: the cone's cells are ~5 mm\n"
+            "}\n")
+    return head + ("voidFraction    divided;    // 48 points per particle: beads are 0.6-1.6 cells wide\n"
+                   "pressureGradient faceFlux;  // the default: cubic cells\n")
 
 
 def read_env(folder):
@@ -759,9 +777,21 @@ def check():
     return 0 if ok else 1
 
 
-def fractions(dirs):
+def row_at(path, at):
+    """The last row of a CSV with a time column (the run's end), or, with
+    `at`, the last row at or before time `at` [s] (an error if there is none)."""
+    rows = list(csv.DictReader(path.open()))
+    if at is not None:
+        rows = [r for r in rows if float(r["time"]) <= at * (1 + 1e-9)]
+    if not rows:
+        sys.exit(f"{path}: no row" + (f" at or before t = {at:g} s" if at is not None else ""))
+    return rows[-1]
+
+
+def fractions(dirs, at=None):
     """Fractions of the injected fines held in area 2 and carried above it,
-    at the end of each case's run: the study's qualitative findings order
+    at the end of each case's run (or at time `at`: runs of different
+    lengths compared at one time): the study's qualitative findings order
     area 2 as case 3 > case 1 > case 2, and above area 2 the other way."""
     out = []
     for d in dirs:
@@ -769,11 +799,16 @@ def fractions(dirs):
         env = read_env(d)
         g = dem_variables(d)
         areas = [float(z) for z in env["AREAS"].split()]
-        hold = list(csv.DictReader((d / "postProcessing" / "holdUp.csv").open()))[-1]
-        fines = list(csv.DictReader((d / "postProcessing" / "fines.csv").open()))[-1]
+        hold = row_at(d / "postProcessing" / "holdUp.csv", at)
+        fines = row_at(d / "postProcessing" / "fines.csv", at)
+        if abs(float(hold["time"]) - float(fines["time"])) > 1e-9:
+            sys.exit(f"{d}: holdUp.csv ends at t = {hold['time']} s, fines.csv at {fines['time']} s: "
+                     "rerun packedbed.py results there")
         vFine = math.pi / 6 * g["dFine"] ** 3
         injected = int(fines["injected"]) * vFine
         vol = lambda k: float(hold[f"area{k}"]) / 100 * area_volume(areas[k - 1], areas[k])
+        if injected == 0:
+            sys.exit(f"{d}: no fines injected by t = {float(fines['time']):g} s: no shares to give")
         f2 = vol(2) / injected
         above = (sum(vol(k) for k in (3, 4, 5)) + (int(fines["escaped"]) + int(fines["present"])) * vFine) / injected
         out.append((d.name, f2, above))
@@ -782,7 +817,7 @@ def fractions(dirs):
     return out
 
 
-def ordering(dirs):
+def ordering(dirs, at=None):
     """The study's qualitative ordering (issue 6) on finished runs of cases
     1, 2 and 3 (in any order; their setup.env names them): the share of the
     injected fines held in area 2 orders case 3 > case 1 > case 2; the share
@@ -792,7 +827,7 @@ def ordering(dirs):
     got = {}
     for d in dirs:
         name = read_env(pathlib.Path(d).resolve()).get("CASE")
-        (_, f2, above), = fractions([d])
+        (_, f2, above), = fractions([d], at)
         got[name] = (f2, above)
     checks = [
         ("area 2: case3 > case1", ("case3", "case1"), lambda a, b: a[0] > b[0]),
@@ -825,10 +860,21 @@ if __name__ == "__main__":
         results()
     elif cmd == "plots":
         plots()
-    elif cmd == "fractions":
-        fractions(sys.argv[2:])
-    elif cmd == "ordering":
-        sys.exit(1 if ordering(sys.argv[2:]) else 0)
+    elif cmd in ("fractions", "ordering"):
+        args, at = sys.argv[2:], None
+        if args[:1] == ["--time"]:
+            try:
+                at = float(args[1])
+            except (IndexError, ValueError):
+                sys.exit(f"packedbed.py {cmd}: --time needs a time in seconds, got "
+                         f"'{' '.join(args[1:2])}'")
+            args = args[2:]
+        if not args:
+            sys.exit(f"usage: packedbed.py {cmd} [--time T] CASEDIR...")
+        if cmd == "fractions":
+            fractions(args, at)
+        else:
+            sys.exit(1 if ordering(args, at) else 0)
     elif cmd == "check":
         sys.exit(check())
     else:
