@@ -62,7 +62,8 @@ struct DemSession::Impl {
 DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
                        const std::string& logFile, const std::string& screenFile,
                        const std::string& group,
-                       const std::vector<std::pair<std::string, std::string>>& variables)
+                       const std::vector<std::pair<std::string, std::string>>& variables,
+                       double startTime)
 : impl_(std::make_unique<Impl>())
 {
     if (!std::ifstream(inputScript)) {
@@ -90,6 +91,7 @@ DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
     impl_->groupbit = impl_->lmp->group->bitmask[impl_->lmp->group->find(group.c_str())];
     const int ifix = impl_->lmp->modify->find_fix("bedflowCoupling");
     impl_->fix = static_cast<bedflow::FixCouplingForce*>(impl_->lmp->modify->fix[ifix]);
+    if (startTime >= 0.0) setTime(startTime);
     // The first run's setup resets a new per-atom property to its defaults:
     // do it now, before the coupling sets the first forces
     impl_->lmp->input->one("run 0 post no");

@@ -31,10 +31,15 @@ public:
     //  is a cached fixed bed stays out of the exchange.
     //  Each (name, value) of `variables` is defined as a LIGGGHTS string
     //  variable before the script is read (e.g. restartFile).
+    //  startTime >= 0 sets the DEM's clock once the script is read, before
+    //  the first run's set-up (a resumed run: LIGGGHTS 3.8 restores the step
+    //  count but not the time, and fixes that continue their output files
+    //  from a restart read the time at that set-up).
     DemSession(MPI_Comm comm, const std::string& inputScript,
                const std::string& logFile, const std::string& screenFile,
                const std::string& group = "all",
-               const std::vector<std::pair<std::string, std::string>>& variables = {});
+               const std::vector<std::pair<std::string, std::string>>& variables = {},
+               double startTime = -1.0);
     ~DemSession();
     DemSession(const DemSession&) = delete;
     DemSession& operator=(const DemSession&) = delete;

@@ -121,7 +121,8 @@ Foam::bedflow::demCoupling::demCoupling
                 logDir/"log.liggghts",
                 logDir/"screen.liggghts",
                 props.demGroup,
-                variables
+                variables,
+                variables.empty() ? -1.0 : mesh.time().value()
             )
         );
     }
@@ -131,11 +132,7 @@ Foam::bedflow::demCoupling::demCoupling
             << e.what() << " (liggghts/inputScript in " << props.name().c_str()
             << ")" << exit(FatalIOError);
     }
-    if (!variables.empty())
-    {
-        dem_->setTime(mesh.time().value());
-        restarted_ = true;
-    }
+    restarted_ = !variables.empty();  // the DEM's clock was set to the CFD time
 
     // The CFD step must hold a whole number of DEM steps
     const scalar dtCfd = mesh.time().deltaTValue();

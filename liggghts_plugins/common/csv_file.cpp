@@ -1,9 +1,14 @@
 #include "common/csv_file.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
+#include <vector>
 
 namespace bedflow
 {
@@ -15,6 +20,15 @@ CsvFile::~CsvFile()
 
 std::string CsvFile::open(int rank, const std::string& path, const std::string& header)
 {
+    const std::string problem = prepare(rank, path, header);
+    return problem.empty() ? begin(false, 0.0) : problem;
+}
+
+std::string CsvFile::prepare(int rank, const std::string& path, const std::string& header)
+{
+    rank_ = rank;
+    path_ = path;
+    header_ = header;
     if (rank != 0) return "";
     const std::filesystem::path p(path);
     if (p.has_parent_path())
@@ -23,9 +37,40 @@ std::string CsvFile::open(int rank, const std::string& path, const std::string& 
         std::filesystem::create_directories(p.parent_path(), ec);
         if (ec) return "cannot create folder '" + p.parent_path().string() + "': " + ec.message();
     }
-    file_ = std::fopen(path.c_str(), "w");
-    if (!file_) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
-    line(header);
+    std::FILE* probe = std::fopen(path.c_str(), "a");  // "a": an existing file stays as it is
+    if (!probe) return "cannot open '" + path + "' for writing: " + std::strerror(errno);
+    std::fclose(probe);
+    return "";
+}
+
+std::string CsvFile::begin(bool resume, double before)
+{
+    begun_ = true;
+    if (rank_ != 0) return "";
+    std::vector<std::string> kept;
+    if (resume)
+    {
+        std::ifstream in(path_);
+        std::string text;
+        if (in && std::getline(in, text))
+        {
+            if (text != header_)
+                return "'" + path_ + "' has another header than this run's (" + text + "): not this run's file";
+            // rows up to the restart time are the earlier run's; the rows
+            // from it on are written again
+            while (std::getline(in, text))
+            {
+                char* end = nullptr;
+                const double t = std::strtod(text.c_str(), &end);
+                if (end == text.c_str() || !(t < before - 1e-9 * std::max(std::fabs(before), 1e-3))) break;
+                kept.push_back(text);
+            }
+        }
+    }
+    file_ = std::fopen(path_.c_str(), "w");
+    if (!file_) return "cannot open '" + path_ + "' for writing: " + std::strerror(errno);
+    line(header_);
+    for (const std::string& row : kept) line(row);
     return "";
 }
 

@@ -20,11 +20,26 @@ public:
     //  returns an empty string, or why it failed.
     std::string open(int rank, const std::string& path, const std::string& header);
 
+    //- Two steps, for a fix that may resume a run: prepare() checks that
+    //  `path` can be written (creating its folder) without touching an
+    //  existing file; begin() then starts it afresh (header, then rows), or,
+    //  with `resume`, keeps the rows of the earlier run whose time (first
+    //  column) lies before `before` [s] and appends after them (a file that
+    //  does not exist yet is started afresh). Both return an empty string,
+    //  or why they failed (resume: a file with another header).
+    std::string prepare(int rank, const std::string& path, const std::string& header);
+    std::string begin(bool resume, double before);
+    bool begun() const { return begun_; }
+
     //- Writes one line (rank 0; ignored elsewhere) and flushes it.
     void line(const std::string& text);
 
 private:
     std::FILE* file_ = nullptr;
+    int rank_ = 0;
+    bool begun_ = false;
+    std::string path_;
+    std::string header_;
 };
 
 //- A double in full precision for CSV output.

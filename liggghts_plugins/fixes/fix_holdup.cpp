@@ -12,6 +12,9 @@
 
 #include <mpi.h>
 
+#include <cstdio>
+#include <string>
+
 #include <cmath>
 #include <sstream>
 
@@ -84,7 +87,7 @@ FixHoldup::FixHoldup(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg)
     std::string header = "time[s]";
     for (std::size_t k = 1; k < edges_.size(); ++k)
         header += ",band" + std::to_string(k) + "_" + csvNumber(edges_[k - 1]) + "_" + csvNumber(edges_[k]) + "[vol%]";
-    const std::string problem = csv_.open(comm->me, path_, header);
+    const std::string problem = csv_.prepare(comm->me, path_, header);
     if (!problem.empty()) args.fail("file", path_, "a writable path (" + problem + ")");
 
     holdUp_.assign(edges_.size() - 1, 0.0);
@@ -92,7 +95,19 @@ FixHoldup::FixHoldup(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg)
     size_vector = static_cast<int>(holdUp_.size());
     global_freq = nevery;
     extvector = 0;
+    restart_global = 1;  // no state, but the CSV file is continued on a restart
 }
+
+void FixHoldup::write_restart(FILE* fp)
+{
+    if (comm->me != 0) return;
+    const double marker = 1.0;
+    const int size = sizeof marker;
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(&marker, sizeof(double), 1, fp);
+}
+
+void FixHoldup::restart(char*) {}
 
 int FixHoldup::setmask()
 {
@@ -106,6 +121,12 @@ void FixHoldup::init()
 
 void FixHoldup::setup(int)
 {
+    if (!csv_.begun())
+    {
+        // a run resumed from a restart file continues its CSV file
+        const std::string problem = csv_.begin(recent_restart, update->get_cur_time());
+        if (!problem.empty()) error->all(FLERR, ("fix bedflow/holdup (id " + std::string(id) + "): " + problem).c_str());
+    }
     evaluate();
 }
 

@@ -9,7 +9,9 @@
 //   basis void: A (z_k - z_{k-1}) minus the volume of BEDGROUP's spheres in the band.
 // A: `area A` [m2], `diameter D` (a column of diameter D), or `box` (the
 // simulation box's x-y cross-section, the default).
-// Writes PATH (CSV): time[s],band1[vol%],...,bandn[vol%] every N steps.
+// Writes PATH (CSV): time[s],band1[vol%],...,bandn[vol%] every N steps; a run
+// resumed from a restart file (read_restart, then this fix with the same ID)
+// continues it: the rows before the restart time are kept.
 #ifndef BEDFLOW_FIX_HOLDUP_H
 #define BEDFLOW_FIX_HOLDUP_H
 
@@ -35,6 +37,8 @@ public:
 
     //- Hold-up of band k [vol %] at the last evaluation.
     double compute_vector(int k) override;
+    void write_restart(FILE* fp) override;
+    void restart(char* buf) override;
 
 private:
     void evaluate();

@@ -16,6 +16,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
 
 namespace bedflow
 {
@@ -27,6 +30,14 @@ namespace
 {
 const char* const styleName = "fix bedflow/inject";
 const int triesPerParticle = 200;
+
+//- A hexfloat written by write_restart (operator>> of libstdc++ does not read them)
+double readDouble(std::istream& in)
+{
+    std::string word;
+    in >> word;
+    return std::strtod(word.c_str(), nullptr);
+}
 }
 
 FixInject::FixInject(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg)
@@ -122,6 +133,35 @@ FixInject::FixInject(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg)
     size_vector = 2;
     global_freq = 1;
     extvector = 1;
+    restart_global = 1;  // what was injected and the random stream: a restart continues them
+}
+
+void FixInject::write_restart(FILE* fp)
+{
+    // text, doubles as hexfloats (exact): count, mass, unplaced, the pending
+    // diameters and the generator's state; the same on every rank
+    std::ostringstream out;
+    out << std::hexfloat << count_ << ' ' << mass_ << ' ' << unplaced_ << ' ' << pending_.size();
+    for (double d : pending_) out << ' ' << d;
+    out << ' ' << random_;
+    const std::string text = out.str();
+    if (comm->me != 0) return;
+    const int size = static_cast<int>(text.size() + 1);
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(text.c_str(), 1, text.size() + 1, fp);
+}
+
+void FixInject::restart(char* buf)
+{
+    std::istringstream in(buf);
+    std::size_t nPending = 0;
+    in >> count_;
+    mass_ = readDouble(in);
+    in >> unplaced_ >> nPending;
+    pending_.clear();
+    for (std::size_t k = 0; k < nPending && in; ++k) pending_.push_back(readDouble(in));
+    in >> random_;
+    if (!in) error->all(FLERR, (std::string(styleName) + " (id " + id + "): the restart file's injection state is unreadable").c_str());
 }
 
 int FixInject::setmask()

@@ -19,6 +19,10 @@
 // retried at the next step (and reported at the end of the run).
 // Group GROUP receives the injected particles (besides `all`).
 // Output: compute_vector 1 = injected count, 2 = injected mass [kg].
+// Restart: the injected count and mass, the particles due but not placed and
+// the random stream are kept in LIGGGHTS' restart file; a run that reads it
+// (read_restart, then this fix with the same ID) injects what the
+// uninterrupted run would have.
 #ifndef BEDFLOW_FIX_INJECT_H
 #define BEDFLOW_FIX_INJECT_H
 
@@ -49,6 +53,8 @@ public:
     void pre_exchange() override;
     void post_run() override;
     double compute_vector(int i) override;
+    void write_restart(FILE* fp) override;
+    void restart(char* buf) override;
     //- Radii of future particles, for LIGGGHTS' neighbour and ghost cut-offs.
     double max_rad(int type) override;
     double min_rad(int type) override;

@@ -14,6 +14,9 @@
 
 #include <mpi.h>
 
+#include <cstdio>
+#include <string>
+
 namespace bedflow
 {
 
@@ -53,7 +56,7 @@ FixMassBalance::FixMassBalance(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
     }
     if (nevery <= 0) args.failMessage("keyword 'every' is required (output interval in steps, >= 1)");
     if (path_.empty()) args.failMessage("keyword 'file' is required (CSV output path)");
-    const std::string problem = csv_.open(comm->me, path_,
+    const std::string problem = csv_.prepare(comm->me, path_,
         "time[s],injected[kg],inBed[kg],escaped[kg],present[kg],injectedCount,inBedCount,escapedCount,presentCount");
     if (!problem.empty()) args.fail("file", path_, "a writable path (" + problem + ")");
     if (outlet_) force_reneighbor = 1, next_reneighbor = -1;
@@ -61,6 +64,23 @@ FixMassBalance::FixMassBalance(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
     size_vector = 4;
     global_freq = nevery;
     extvector = 1;
+    restart_global = 1;  // the escaped totals, and the CSV file continued on a restart
+}
+
+void FixMassBalance::write_restart(FILE* fp)
+{
+    if (comm->me != 0) return;
+    const double state[2] = {escapedMass_, static_cast<double>(escapedCount_)};
+    const int size = sizeof state;
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(state, sizeof(double), 2, fp);
+}
+
+void FixMassBalance::restart(char* buf)
+{
+    const double* state = reinterpret_cast<const double*>(buf);
+    escapedMass_ = state[0];
+    escapedCount_ = static_cast<long>(state[1]);
 }
 
 int FixMassBalance::setmask()
@@ -75,6 +95,12 @@ void FixMassBalance::init()
 
 void FixMassBalance::setup(int)
 {
+    if (!csv_.begun())
+    {
+        // a run resumed from a restart file continues its CSV file
+        const std::string problem = csv_.begin(recent_restart, update->get_cur_time());
+        if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
+    }
     evaluate();
 }
 

@@ -6,6 +6,9 @@
 // `injected`: the totals of all bedflow/inject fixes; `inBed`: the FINES
 // inside region R (all FINES without region); `escaped`: the FINES removed
 // through the outlet plane (centre above/below Z), deleted when they cross it.
+// Restart: the escaped totals are kept in LIGGGHTS' restart file; a run that
+// reads it (read_restart, then this fix with the same ID) continues PATH: the
+// rows before the restart time are kept, the later ones written again.
 // Writes PATH (CSV) every N steps:
 //   time[s],injected[kg],inBed[kg],escaped[kg],present[kg],
 //   injectedCount,inBedCount,escapedCount,presentCount
@@ -38,6 +41,8 @@ public:
     void end_of_step() override;
     //- 1 injected, 2 inBed, 3 escaped, 4 present [kg]
     double compute_vector(int i) override;
+    void write_restart(FILE* fp) override;
+    void restart(char* buf) override;
 
 private:
     void removeEscaped();

@@ -21,6 +21,15 @@ add_test(NAME case.packedBed.case2.ogridSmoke
                  bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh case2 ${CASE_WORK}/packedBed/case2-ogrid-smoke)
 set_tests_properties(case.packedBed.case2.ogridSmoke PROPERTIES LABELS "case" TIMEOUT 900)
 
+# A run stopped at a written time and resumed (./Allrun --resume) reproduces
+# the uninterrupted run (tests/cases/packedbed_restart.sh), on 1 and 2 ranks
+add_test(NAME case.packedBed.restart
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/packedbed_restart.sh ${CASE_WORK}/packedBed/restart)
+set_tests_properties(case.packedBed.restart PROPERTIES LABELS "case" TIMEOUT 900)
+add_test(NAME case.packedBed.restart.np2
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/packedbed_restart.sh ${CASE_WORK}/packedBed/restart-np2 -np 2)
+set_tests_properties(case.packedBed.restart.np2 PROPERTIES LABELS "case;parallel" TIMEOUT 900)
+
 # ParaView (pvpython under Xvfb) on the finished case-2 smoke run: reads
 # holdUp, checks it against fines.csv, saves a PNG; skipped (77) when
 # ParaView is not installed (./Alltest --no-paraview)

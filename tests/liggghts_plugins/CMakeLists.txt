@@ -4,6 +4,8 @@
 
 # ------------------------------------------------------------------ units
 add_executable(liggghts_plugins_unit_tests
+  unit/csv_file_test.cpp
+  ${PROJECT_SOURCE_DIR}/liggghts_plugins/common/csv_file.cpp
   unit/rolling_resistance_law_test.cpp
   unit/sphere_slice_test.cpp
   unit/terminal_speed_test.cpp

@@ -328,7 +328,8 @@ def setup(case, mode, mesh="box"):
         except ValueError:
             sys.exit(f"packedbed.py setup: BEDFLOW_END_TIME '{stretch}' is not allowed: a time > 0 [s]")
         m["inject"] = min(m["inject"], m["end"])
-        m["write"] = min(m["write"], m["end"])
+        # the end is a written time (the state to look at or resume from)
+        m["write"] = m["end"] / math.ceil(m["end"] / m["write"] - 1e-9)
     top, areas, taps = mode_geometry(mode, c["model"])
     zTop = top + m["free"]
     bm, dxMesh, nzMesh = box_mesh(zTop, m["nBox"])
@@ -383,7 +384,8 @@ def setup(case, mode, mesh="box"):
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
     (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx))
-    env = {"CASE": case, "MODE": mode, "AREAS": v["areas"], "TAPS": " ".join(f"{z:.6g}" for z in taps)}
+    env = {"CASE": case, "MODE": mode, "MESH": mesh, "AREAS": v["areas"],
+           "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
     print(f"=== {case} ({mode} mode): what differs from the study (spec section 2) ===")
     if stretch:
@@ -688,8 +690,8 @@ def results():
     (pp / "fines.csv").write_text("\n".join(out) + "\n")
     # pressure: wall probes and cross-section means at the taps, Pa
     rho = RHO_GAS
-    probes = read_of_table(latest(pp / "wallTaps") / "p")
-    means = [read_of_table(latest(pp / f"tap{k}") / "surfaceFieldValue.dat") for k in range(4)]
+    probes = read_series(pp / "wallTaps", "p")
+    means = [read_series(pp / f"tap{k}", "surfaceFieldValue.dat") for k in range(4)]
     n = min(len(probes), *(len(m) for m in means))
     out = ["time,P1_wall,P2_wall,P3_wall,P1_mean,P2_mean,P3_mean"]
     for i in range(n):
@@ -737,9 +739,19 @@ plot for [k=2:4] "{pp / 'pressureDrop.csv'}" using 1:k with lines lw 2 title col
     print(f"plots: {pp / 'holdUp.png'}, {pp / 'pressureDrop.png'}")
 
 
-def latest(folder):
-    times = sorted(folder.iterdir(), key=lambda p: float(p.name))
-    return times[0] if len(times) == 1 else times[-1]
+def read_series(folder, name):
+    """The rows of an OpenFOAM function object's file `name` over all its
+    start-time folders (a resumed run writes a new one from its start time):
+    each folder's rows before the next folder's start."""
+    starts = sorted((d for d in folder.iterdir() if (d / name).is_file()), key=lambda d: float(d.name))
+    rows = []
+    for k, d in enumerate(starts):
+        part = read_of_table(d / name)
+        if k + 1 < len(starts):
+            t1 = float(starts[k + 1].name)
+            part = [r for r in part if r[0] < t1 - 1e-9 * max(t1, 1e-3)]
+        rows += part
+    return rows
 
 
 def check():

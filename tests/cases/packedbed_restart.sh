@@ -1,0 +1,73 @@
+#!/bin/bash
+# A packed-bed run stopped at a written time and resumed (./Allrun --resume)
+# reproduces the uninterrupted run: case 2 in smoke mode run 0 -> 0.004 s in
+# one go, and 0 -> 0.002 s, then resumed 0.002 -> 0.004 s (the second run
+# continues the fines' injection, the mass balance and the hold-up files
+# from LIGGGHTS' restart file). Checks, each can fail:
+#   - the resumed run read the restart file and started at 0.002; a resume
+#     in another mode is refused with a message that names both
+#   - fines.csv: the rows of both runs at the same times are equal (whole
+#     particles: injected, in the bed, escaped, present), and the resumed
+#     file has no row twice
+#   - holdUp.csv and the gas velocity field at 0.004 s agree within 1e-8
+#     (relative to the largest value; fields in ASCII with 12 digits, the
+#     DEM restart binary)
+#   packedbed_restart.sh <scratch folder> [Allrun args, e.g. -np 2]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+export BEDFLOW_DIR="$(cd "$here/../.." && pwd)"
+[ -n "${WM_PROJECT_DIR:-}" ] || . "$BEDFLOW_DIR/etc/bashrc"
+work="$1"; shift
+rm -rf "$work"; mkdir -p "$work"
+BEDFLOW_END_TIME=0.004 bash "$here/tutorial.sh" tutorials/packedBed/case2 "$work/whole" --smoke "$@" > "$work/log.whole"
+cp -r "$BEDFLOW_DIR/tutorials/packedBed/case2" "$work/split"
+cp "$work/whole"/bed.smoke.dump "$work/whole"/bed.smoke.stamp "$work/split/"   # the same pour
+(
+    cd "$work/split"
+    BEDFLOW_END_TIME=0.002 ./Allrun --smoke "$@" > log.first
+    BEDFLOW_END_TIME=0.004 ./Allrun --smoke --resume "$@" > log.second
+    grep -q "Reusing the poured bed" log.first
+    grep -q "^Resuming from t = 0.002" log.second
+    grep -q "resuming the DEM from .*restart/liggghts.0.002" log.demPimpleFoam.resume
+    # a resume in another mode than the run's is refused, naming both
+    if ./Allrun --resume "$@" > log.wrongMode 2>&1; then
+        echo "FAIL: --resume in quick mode of a smoke run was not refused"; exit 1
+    fi
+    grep -q "is in smoke mode, not quick" log.wrongMode || { echo "FAIL: unclear refusal:"; cat log.wrongMode; exit 1; }
+)
+/usr/bin/python3 - "$work" <<'PY'
+import csv, pathlib, re, sys
+work = pathlib.Path(sys.argv[1])
+def rows(run, name):
+    return {float(r["time"]): r for r in csv.DictReader(open(work / run / "postProcessing" / name))}
+def field(run, name):
+    text = (work / run / "0.004" / name).read_text().split("boundaryField")[0]
+    return [float(v) for v in re.findall(r"[-+]?\d[\d.]*(?:e[-+]?\d+)?", text.split("(", 1)[1])]
+failed = []
+fa, fb = rows("whole", "fines.csv"), rows("split", "fines.csv")
+times = [float(r["time"]) for r in csv.DictReader(open(work / "split" / "postProcessing" / "fines.csv"))]
+if len(times) != len(set(times)):
+    failed.append("the resumed fines.csv has a time twice")
+common = sorted(set(fa) & set(fb))
+if not common or max(common) < 0.004 - 1e-9 or min(common) > 0.002:
+    failed.append(f"fines.csv: the runs share no rows across the restart ({len(common)} common times)")
+diff = [t for t in common if any(fa[t][k] != fb[t][k] for k in ("injected", "inBed", "escaped", "present"))]
+if diff:
+    failed.append(f"fines.csv differs at {len(diff)} of {len(common)} times, first t = {diff[0]:g}: "
+                  f"{dict(fa[diff[0]])} / {dict(fb[diff[0]])}")
+ha, hb = rows("whole", "holdUp.csv"), rows("split", "holdUp.csv")
+scale = max(max(abs(float(v)) for k, v in r.items() if k != "time") for r in ha.values()) or 1.0
+dh = max(abs(float(ha[t][k]) - float(hb[t][k])) for t in set(ha) & set(hb) for k in ha[t] if k != "time") / scale
+ua, ub = field("whole", "U"), field("split", "U")
+du = max(abs(x - y) for x, y in zip(ua, ub)) / max(abs(x) for x in ua)
+if len(ua) != len(ub) or not ua:
+    failed.append("the U fields at 0.004 s differ in size")
+print(f"packedbed_restart: {len(common)} common rows of fines.csv "
+      f"(last: {dict(fb[max(common)]) if common else '-'}); holdUp.csv largest difference {dh:.2e}, "
+      f"U at 0.004 s {du:.2e} (relative to the largest; tolerance 1e-8)")
+if dh > 1e-8: failed.append(f"holdUp.csv differs by {dh:.2e}")
+if du > 1e-8: failed.append(f"U at 0.004 s differs by {du:.2e}")
+for f in failed: print("FAIL:", f)
+sys.exit(1 if failed else 0)
+PY
+echo "packedbed_restart.sh: PASS"
