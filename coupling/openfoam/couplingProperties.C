@@ -218,8 +218,19 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     if (particles == "fixedBed" || found("fixedBed"))
     {
         const dictionary& bed = subDict("fixedBed");
-        checkKeys(bed, wordList({"file", "density", "smoothingLength"}));
+        checkKeys(bed, wordList({"file", "density", "smoothingLength", "voidFraction"}));
         fixedBedFile = bed.get<fileName>("file");
+        fixedBedVoidFraction = bed.getOrDefault<word>("voidFraction", voidFraction);
+        try
+        {
+            ::bedflow::coupling::voidFractionModelFromName(fixedBedVoidFraction);
+        }
+        catch (const std::invalid_argument& e)
+        {
+            FatalIOErrorInFunction(bed)
+                << e.what() << " (fixedBed/voidFraction in " << name() << ")"
+                << exit(FatalIOError);
+        }
         fixedBedDensity = bed.getOrDefault<scalar>("density", 0);
         fixedBedSmoothingLength = bed.getOrDefault<scalar>("smoothingLength", 0);
         if (!(fixedBedSmoothingLength >= 0))

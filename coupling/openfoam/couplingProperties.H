@@ -23,7 +23,9 @@ Description
         density     1106;           // optional [kg/m3]: the advisor then
                                     // reports gas force / bed weight
         smoothingLength 0;          // optional [m]: spread each bead over a
-    }                               // sphere of this radius (0: off)
+                                    // sphere of this radius (0: off)
+        voidFraction spread;        // optional: the bed's own model (default
+    }                               // the voidFraction above); computed once
     liggghts                        // for particles liggghts
     {
         inputScript "in.liggghts";  // DEM input script, relative to the case
@@ -90,6 +92,11 @@ public:
 
     //- Void-fraction model name, validated against the core
     word voidFraction;
+
+    //- The fixed bed's void-fraction model (fixedBed/voidFraction, default
+    //  voidFraction): the bed's is computed once, so an exact model costs
+    //  nothing per step where the moving particles keep a cheaper one
+    word fixedBedVoidFraction;
 
     //- Floor on alpha_f [-]
     scalar alphaMin;

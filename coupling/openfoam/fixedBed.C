@@ -130,7 +130,7 @@ Foam::bedflow::fixedBed::fixedBed
     }
 
     const auto model =
-        ::bedflow::coupling::voidFractionModelFromName(props.voidFraction);
+        ::bedflow::coupling::voidFractionModelFromName(props.fixedBedVoidFraction);
     const scalarList radiusOverCell
     (
         model == ::bedflow::coupling::VoidFractionModel::spread
@@ -217,7 +217,7 @@ Foam::bedflow::fixedBed::fixedBed
     volumeInMesh_ = gSum(alphaBed_*V);
 
     Info<< "fixedBed: " << nParticles_ << " particles from " << file
-        << ", void-fraction model " << props.voidFraction
+        << ", void-fraction model " << props.fixedBedVoidFraction
         << ", smoothingLength " << props.fixedBedSmoothingLength << " m"
         << ", drag law " << props.dragLaw << nl;
     if (nOutside_)

@@ -32,6 +32,7 @@ check missingBedFile  's|constant/bed.csv|constant/nobed.csv|' "Cannot open the 
 check belowFloor      's/^alphaMin .*/alphaMin 0.5;/' "alpha_f = 0.4764.* below alphaMin 0.5 .* in cell"
 check badBedDensity   's|file .*|&\n        density -5;|' "density -5 .* must be > 0"
 check unknownBedKey   's|file .*|&\n        scale 2;|' "Unknown key 'scale' in .*fixedBed"
+check badBedVoidFraction 's|file .*|&\n        voidFraction exact;|' "Unknown voidFraction type exact. Valid types are: centre, divided, spread (fixedBed/voidFraction in"
 # beads of 20 kg/m3 under gravity: the gas force is many times their weight
 c="$work/bedLiftRefused"; cp -r "$base" "$c"
 sed -i 's/^value .*/value (0 0 -9.81);/' "$c/constant/g"

@@ -413,9 +413,9 @@ def setup(case, mode, mesh="box"):
     print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
     if mesh == "ogrid":
         print(f"- CFD: O-grid (BEDFLOW_MESH=ogrid; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4);"
-              " voidFraction spread, fixed bed smoothed over 8 mm,")
-        print("  pressureGradient cellCentred (constant/meshCoupling). Not yet the default: run only to 0.05 s so far,"
-              " and its fines' smoothing costs more (docs/packed-bed.md)")
+              " fixed bed: voidFraction spread, smoothed over 8 mm,")
+        print("  pressureGradient cellCentred (constant/meshCoupling). Not yet the default: not run to the quick"
+              " mode's end in CI (docs/packed-bed.md)")
     else:
         print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
               f"{nzMesh} layers; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4).")
@@ -434,12 +434,13 @@ def mesh_coupling(mesh, dx):
             f"smoothingLength {dx:.4g};   // fines: volume and drag spread over one cell [m]\n")
     if mesh == "ogrid":
         return head + (
-            "voidFraction    spread;     // beads over the cells they overlap: the cone's cells are smaller than\n"
-            "                            // the 12 mm diffuser beads (fines: as divided)\n"
+            "voidFraction    divided;    // the fines: 48 points over the smoothing sphere\n"
             "pressureGradient cellCentred;   // the O-grid's cells are not orthogonal: faceFlux diverges\n"
             "                                // there (docs/coupling.md)\n"
             "fixedBed\n{\n"
-            "    smoothingLength 0.008;  // each bead over a 16 mm sphere: the cone's cells are ~5 mm\n"
+            "    voidFraction    spread;     // beads over the cells they overlap (computed once): the\n"
+            "                                // cone's cells are smaller than the 12 mm diffuser beads\n"
+            "    smoothingLength 0.008;      // each bead over a 16 mm sphere: the cone's cells are ~5 mm\n"
             "}\n")
     return head + ("voidFraction    divided;    // 48 points per particle: beads are 0.6-1.6 cells wide\n"
                    "pressureGradient faceFlux;  // the default: cubic cells\n")
