@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 
@@ -18,6 +19,14 @@ std::string slurp(const std::filesystem::path& p)
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+//- A finished run's file: header, then rows
+void writeRun(const std::filesystem::path& p, const std::string& header, std::initializer_list<const char*> rows)
+{
+    bedflow::CsvFile f;
+    ASSERT_EQ(f.open(0, p.string(), header), "");
+    for (const char* row : rows) f.line(row);
 }
 
 class CsvFileTest : public ::testing::Test
@@ -37,23 +46,14 @@ protected:
 TEST_F(CsvFileTest, NewFileHasHeaderThenRows)
 {
     const auto path = dir_ / "sub" / "a.csv";
-    {
-        bedflow::CsvFile f;
-        ASSERT_EQ(f.open(0, path.string(), "time[s],x"), "");
-        f.line("0,1");
-        f.line("0.1,2");
-    }
+    writeRun(path, "time[s],x", {"0,1", "0.1,2"});
     EXPECT_EQ(slurp(path), "time[s],x\n0,1\n0.1,2\n");
 }
 
 TEST_F(CsvFileTest, PrepareLeavesAnExistingFileAlone)
 {
     const auto path = dir_ / "a.csv";
-    {
-        bedflow::CsvFile f;
-        ASSERT_EQ(f.open(0, path.string(), "time[s],x"), "");
-        f.line("0,1");
-    }
+    writeRun(path, "time[s],x", {"0,1"});
     bedflow::CsvFile g;
     ASSERT_EQ(g.prepare(0, path.string(), "time[s],x"), "");
     EXPECT_FALSE(g.begun());
@@ -63,11 +63,7 @@ TEST_F(CsvFileTest, PrepareLeavesAnExistingFileAlone)
 TEST_F(CsvFileTest, ResumeKeepsTheRowsBeforeTheRestartTime)
 {
     const auto path = dir_ / "a.csv";
-    {
-        bedflow::CsvFile f;
-        ASSERT_EQ(f.open(0, path.string(), "time[s],x"), "");
-        for (const char* row : {"0,0", "0.001,1", "0.002,2", "0.003,3"}) f.line(row);
-    }
+    writeRun(path, "time[s],x", {"0,0", "0.001,1", "0.002,2", "0.003,3"});
     bedflow::CsvFile g;
     ASSERT_EQ(g.prepare(0, path.string(), "time[s],x"), "");
     // the restart time's own row (0.002) is written again by the resumed run
@@ -89,11 +85,7 @@ TEST_F(CsvFileTest, ResumeWithoutAFileStartsOne)
 TEST_F(CsvFileTest, ResumeRefusesAnotherRunsFile)
 {
     const auto path = dir_ / "a.csv";
-    {
-        bedflow::CsvFile f;
-        ASSERT_EQ(f.open(0, path.string(), "time[s],y"), "");
-        f.line("0,1");
-    }
+    writeRun(path, "time[s],y", {"0,1"});
     bedflow::CsvFile g;
     ASSERT_EQ(g.prepare(0, path.string(), "time[s],x"), "");
     const std::string problem = g.begin(true, 0.5);
