@@ -13,16 +13,21 @@ foreach(c case1 case2 case3 case4 case5)
                          FIXTURES_SETUP packedBed_${c}_smoke)
 endforeach()
 
-# Case 2's smoke on the O-grid (BEDFLOW_MESH=ogrid: voidFraction spread, the
-# fixed bed smoothed, pressureGradient cellCentred, from constant/meshCoupling):
-# that path runs and its outputs pass the same checks
-add_test(NAME case.packedBed.case2.ogridSmoke
-         COMMAND ${CMAKE_COMMAND} -E env BEDFLOW_MESH=ogrid
-                 bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh case2 ${CASE_WORK}/packedBed/case2-ogrid-smoke)
-set_tests_properties(case.packedBed.case2.ogridSmoke PROPERTIES LABELS "case" TIMEOUT 900)
+# Case 2's smoke on the stair-stepped mesh (BEDFLOW_MESH=stepped: voidFraction
+# divided, pressureGradient faceFlux, from constant/meshCoupling; the cases
+# run on the O-grid by default): that path runs and passes the same checks
+add_test(NAME case.packedBed.case2.steppedSmoke
+         COMMAND ${CMAKE_COMMAND} -E env BEDFLOW_MESH=stepped
+                 bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh case2 ${CASE_WORK}/packedBed/case2-stepped-smoke)
+set_tests_properties(case.packedBed.case2.steppedSmoke PROPERTIES LABELS "case" TIMEOUT 900)
 
 # A run stopped at a written time and resumed (./Allrun --resume) reproduces
-# the uninterrupted run (tests/cases/packedbed_restart.sh), on 1 and 2 ranks
+# the uninterrupted run (tests/cases/packedbed_restart.sh): on the O-grid on 1
+# and 2 ranks, on the stepped mesh on 1
+add_test(NAME case.packedBed.restart.stepped
+         COMMAND ${CMAKE_COMMAND} -E env BEDFLOW_MESH=stepped
+                 bash ${CMAKE_CURRENT_LIST_DIR}/packedbed_restart.sh ${CASE_WORK}/packedBed/restart-stepped)
+set_tests_properties(case.packedBed.restart.stepped PROPERTIES LABELS "case" TIMEOUT 900)
 add_test(NAME case.packedBed.restart
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/packedbed_restart.sh ${CASE_WORK}/packedBed/restart)
 set_tests_properties(case.packedBed.restart PROPERTIES LABELS "case" TIMEOUT 900)

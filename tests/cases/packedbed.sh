@@ -22,11 +22,15 @@ last=$(ls -d [0-9]* | sort -g | tail -1)
 for f in holdUp holdUpMean voidFraction p U; do
     [ -f "$last/$f" ] || { echo "FAIL: no field $f in the last time folder $last"; exit 1; }
 done
-if [ "${BEDFLOW_MESH:-}" = ogrid ]; then
-    # the O-grid's own settings reached the solver (constant/meshCoupling)
+# the mesh's own settings reached the solver (constant/meshCoupling)
+if [ "${BEDFLOW_MESH:-ogrid}" = ogrid ]; then
     grep -q "^fixedBed: .* void-fraction model spread, smoothingLength 0.008 m" log.demPimpleFoam \
         || { echo "FAIL: the O-grid run's fixed bed is not spread and smoothed (log.demPimpleFoam)"; exit 1; }
-    [ ! -f log.topoSet ] || { echo "FAIL: BEDFLOW_MESH=ogrid ran topoSet (the stair-stepped mesh)"; exit 1; }
+    [ ! -f log.topoSet ] || { echo "FAIL: the O-grid run ran topoSet (the stair-stepped mesh)"; exit 1; }
+else
+    grep -q "^fixedBed: .* void-fraction model divided, smoothingLength 0 m" log.demPimpleFoam \
+        || { echo "FAIL: the stepped mesh's fixed bed is not divided and unsmoothed (log.demPimpleFoam)"; exit 1; }
+    [ -f log.subsetMesh ] || { echo "FAIL: BEDFLOW_MESH=stepped did not cut the box (no log.subsetMesh)"; exit 1; }
 fi
 /usr/bin/python3 - "$here/../../tutorials/packedBed" <<'PY'
 import csv, math, pathlib, sys

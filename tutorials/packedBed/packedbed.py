@@ -311,12 +311,13 @@ actions
 """
 
 
-def setup(case, mode, mesh="box"):
+def setup(case, mode, mesh="ogrid"):
     if case not in CASES or mode not in MODES:
         sys.exit(f"packedbed.py setup: unknown case '{case}' or mode '{mode}'. "
                  f"Cases: {', '.join(CASES)}; modes: {', '.join(MODES)}")
-    if mesh not in ("box", "ogrid"):
-        sys.exit(f"packedbed.py setup: BEDFLOW_MESH '{mesh}' is not allowed: unset (the stair-stepped mesh) or 'ogrid'")
+    if mesh not in ("ogrid", "stepped"):
+        sys.exit(f"packedbed.py setup: BEDFLOW_MESH '{mesh}' is not allowed: 'ogrid' (the default: the study's"
+                 " diffuser cone and column on an O-grid) or 'stepped' (a stair-stepped Cartesian mesh)")
     c, m = CASES[case], dict(MODES[mode])
     m["Kf"], m["demDt"] = fines_contact(c, m["cfdDt"])
     stretch = os.environ.get("BEDFLOW_END_TIME")
@@ -334,9 +335,9 @@ def setup(case, mode, mesh="box"):
     zTop = top + m["free"]
     bm, dxMesh, nzMesh = box_mesh(zTop, m["nBox"])
     if mesh == "ogrid":
-        # the O-grid (BEDFLOW_MESH=ogrid ./Allrun): reproduces the divergence
-        # of demPimpleFoam on non-orthogonal cells. The diffuser gets 3 tall
-        # layers: its 12 mm beads are wider than the cells near the inlet.
+        # the O-grid (the default; BEDFLOW_MESH=stepped gives the box cut
+        # into stairs). The diffuser gets 3 tall layers: its 12 mm beads are
+        # wider than the cells near the inlet.
         nz = [3, max(4, round((zTop - Z_CONE) * m["nPer"] / 0.1 * 1.2))]
         bm = block_mesh([0.0, Z_CONE, zTop], nz, m)
     (here / "system" / "blockMeshDict").write_text(bm)
@@ -412,15 +413,14 @@ def setup(case, mode, mesh="box"):
           f"1-2 steps per contact, refused by the advisor); 20 steps per fine-fine contact and <= 5 % overlap")
     print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
     if mesh == "ogrid":
-        print(f"- CFD: O-grid (BEDFLOW_MESH=ogrid; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4);"
-              " fixed bed: voidFraction spread, smoothed over 8 mm,")
-        print("  pressureGradient cellCentred (constant/meshCoupling). Not yet the default: not run to the quick"
-              " mode's end in CI (docs/packed-bed.md)")
+        print(f"- CFD: O-grid of the cone and column (study: a polar grid 150 x 12 x 42), deltaT {m['cfdDt']:g} s"
+              " (deck: 1e-4); fixed bed: voidFraction spread, smoothed over 8 mm,")
+        print("  pressureGradient cellCentred (constant/meshCoupling); BEDFLOW_MESH=stepped: a stair-stepped mesh")
     else:
         print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
               f"{nzMesh} layers; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4).")
-        print("  Not the O-grid the study has (BEDFLOW_MESH=ogrid: its P1 is Ergun's, the stepped mesh's is lower:"
-              " gas bypasses the bed along the stepped wall; docs/packed-bed.md)")
+        print("  (BEDFLOW_MESH=stepped). The default O-grid is closer to the study's grid: its P1 is within 2 % of"
+              " Ergun's, the stepped mesh's 13 % lower, the gas bypassing the bed along the stepped wall")
     print(f"- bed beads poured with stiffer springs (12 mm: 8e4, 8 mm: 5e4, alumina 4000 N/m) so the heavy steel")
     print(f"  beads overlap < 5 %; the bed is then frozen. Gas: {flow:.4g} m3/s (u_f {c['uf']} m/s)")
 
