@@ -25,8 +25,16 @@
                    coupling.voidFraction == "spread"
                  ? " With the spread void-fraction model, cells inside a"
                    " particle or at the contact of two are (nearly) solid:"
-                   " use cells larger than the particles."
-                 : " Use the divided void-fraction model or a coarser mesh."
+                   " use cells larger than the particles, or a smoothingLength."
+                 : coupling.voidFraction == "divided"
+                 ? " Particles as large as cells put more than their share"
+                   " into one cell: use voidFraction spread with a"
+                   " smoothingLength (for a fixed bed: fixedBed {"
+                   " voidFraction spread; smoothingLength L; }), or a"
+                   " coarser mesh."
+                 : " Use the divided void-fraction model (spread with a"
+                   " smoothingLength for particles as large as cells), or a"
+                   " coarser mesh."
                )
             << exit(FatalError);
     }
