@@ -12,10 +12,10 @@
 #   - holdUp.csv agrees within 1e-8 and the gas velocity field at 0.004 s
 #     within the mesh's tolerance (relative to the largest value; fields in
 #     ASCII with 12 digits, the DEM restart binary): 1e-8 on the stepped
-#     mesh (pressureGradient faceFlux; measured 1.4e-9), 1e-5 on the O-grid
-#     (pressureGradient cellCentred; measured 1.32e-6 on 1 and on 2 ranks
-#     alike: a deterministic difference of state across the restart, not
-#     found yet, docs/coupling.md)
+#     mesh (measured 1.4e-9; 1.6e-9 with pressureGradient cellCentred), 1e-5
+#     on the O-grid (measured 1.32e-6 on 1 and on 2 ranks alike: a
+#     deterministic difference of state across the restart, not found yet,
+#     docs/coupling.md)
 #   [BEDFLOW_MESH=stepped] packedbed_restart.sh <scratch folder> [Allrun args, e.g. -np 2]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
