@@ -1,4 +1,5 @@
 #include "demCoupling.H"
+#include "cellWalk.H"
 
 #include "DemSession.hpp"
 #include "bedflow/coupling/drag/DragLaw.hpp"
@@ -31,24 +32,7 @@ double now()
 
 Foam::label Foam::bedflow::demCoupling::locate(const point& pt, label hint) const
 {
-    // The hint cell (last cell, or the cell of the particle's previous
-    // kernel point) and its neighbours first, with the cheap face-plane
-    // test (exact for convex cells), then the octree
-    if (hint >= 0)
-    {
-        if (mesh_.pointInCell(pt, hint, polyMesh::FACE_PLANES))
-        {
-            return hint;
-        }
-        for (const label nbr : mesh_.cellCells()[hint])
-        {
-            if (mesh_.pointInCell(pt, nbr, polyMesh::FACE_PLANES))
-            {
-                return nbr;
-            }
-        }
-    }
-    return mesh_.findCell(pt, polyMesh::CELL_TETS);
+    return findCellFrom(mesh_, pt, hint);
 }
 
 
@@ -160,7 +144,7 @@ Foam::bedflow::demCoupling::demCoupling
     // not later on whichever rank first holds a particle
     (void)mesh.tetBasePtIs();
     (void)mesh.cellTree();
-    (void)mesh.cellCells();
+    (void)mesh.cells();
 
     // Each rank's CFD box, shared once
     const boundBox bb(mesh.points(), false);

@@ -1,4 +1,5 @@
 #include "fixedBed.H"
+#include "cellWalk.H"
 
 #include "bedflow/coupling/drag/DragLaw.hpp"
 #include "bedflow/coupling/voidFraction/SubPoints.hpp"
@@ -145,6 +146,9 @@ Foam::bedflow::fixedBed::fixedBed
         const point& c = centres[particlei];
         // the kernel: the bead, or a sphere of radius smoothingLength
         const scalar r = max(0.5*diameters[particlei], props.fixedBedSmoothingLength);
+        // consecutive kernel points are neighbours: each starts the walk
+        // to the next
+        label hint = -1;
         for
         (
             const auto& sp
@@ -155,9 +159,10 @@ Foam::bedflow::fixedBed::fixedBed
             (
                 c.x() + r*sp.offset[0], c.y() + r*sp.offset[1], c.z() + r*sp.offset[2]
             );
-            const label celli = mesh.findCell(pt, polyMesh::CELL_TETS);
+            const label celli = findCellFrom(mesh, pt, hint);
             if (celli >= 0)
             {
+                hint = celli;
                 cellParticles_[celli].append(particlei);
                 cellShares_[celli].append(sp.share);
                 placed[particlei] += sp.share;
@@ -216,6 +221,36 @@ Foam::bedflow::fixedBed::fixedBed
     }
     volumeInMesh_ = gSum(alphaBed_*V);
 
+    // The drag law depends on a bead only through its diameter: per cell,
+    // one volume per distinct diameter (a bed holds a few sizes, a cell
+    // tens of beads' shares), so that each CFD step evaluates the law a few
+    // times per cell instead of once per share
+    cellDiameters_.setSize(mesh.nCells());
+    cellVolumes_.setSize(mesh.nCells());
+    forAll(cellParticles_, celli)
+    {
+        DynamicList<scalar> ds, vs;
+        forAll(cellParticles_[celli], k)
+        {
+            const scalar d = diameters_[cellParticles_[celli][k]];
+            const scalar v = cellShares_[celli][k]*constant::mathematical::pi/6*pow3(d);
+            const label j = ds.find(d);
+            if (j < 0)
+            {
+                ds.append(d);
+                vs.append(v);
+            }
+            else
+            {
+                vs[j] += v;
+            }
+        }
+        cellDiameters_[celli].transfer(ds);
+        cellVolumes_[celli].transfer(vs);
+    }
+    cellParticles_.clear();
+    cellShares_.clear();
+
     Info<< "fixedBed: " << nParticles_ << " particles from " << file
         << ", void-fraction model " << props.fixedBedVoidFraction
         << ", smoothingLength " << props.fixedBedSmoothingLength << " m"
@@ -264,18 +299,18 @@ void Foam::bedflow::fixedBed::updateDragCoefficient
     forAll(K, celli)
     {
         scalar sum = 0;
-        forAll(cellParticles_[celli], k)
+        forAll(cellDiameters_[celli], j)
         {
-            const scalar d = diameters_[cellParticles_[celli][k]];
             const ::bedflow::coupling::DragInput in
             {
-                alphaf[celli], mag(U[celli]), d, props_.rhoGas, nu[celli]*props_.rhoGas
+                alphaf[celli], mag(U[celli]), cellDiameters_[celli][j],
+                props_.rhoGas, nu[celli]*props_.rhoGas
             };
-            // alpha_f beta V_p; over alpha_f in the gradP form
-            sum += cellShares_[celli][k]*(props_.gradPForm() ? 1 : alphaf[celli])
-                  *drag_->beta(in)*constant::mathematical::pi/6*pow3(d);
+            // alpha_f beta V_p (the beads' volume of this diameter in the
+            // cell); over alpha_f in the gradP form
+            sum += cellVolumes_[celli][j]*drag_->beta(in);
         }
-        K[celli] = sum/(V[celli]*props_.rhoGas);
+        K[celli] = (props_.gradPForm() ? 1 : alphaf[celli])*sum/(V[celli]*props_.rhoGas);
     }
     Kd.correctBoundaryConditions();
 }

@@ -46,6 +46,11 @@ class fixedBed
     //- Per local cell: the particles with points in it and their shares
     List<DynamicList<label>> cellParticles_;
     List<DynamicList<scalar>> cellShares_;
+    //- Per local cell: the beads' distinct diameters and the volume of
+    //  each (shares summed; built at construction, when the lists above
+    //  are cleared)
+    List<scalarList> cellDiameters_;
+    List<scalarList> cellVolumes_;
     scalarField diameters_;
     label nParticles_;
     label nOutside_;

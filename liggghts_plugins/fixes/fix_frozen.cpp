@@ -3,7 +3,9 @@
 #include "common/argument_reader.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
+#include "fix_neighlist_mesh.h"
 #include "group.h"
 #include "modify.h"
 #include "neighbor.h"
@@ -77,6 +79,8 @@ void FixFrozen::post_create()
 
 void FixFrozen::init()
 {
+    if (excludePairs_)
+        excludeFromMeshWalls();
     for (int f = 0; f < modify->nfix; ++f)
     {
         Fix* fix = modify->fix[f];
@@ -92,6 +96,37 @@ void FixFrozen::init()
                                     group->names[igroup] + "'; give the integrator a group without them "
                                     "(e.g. group mobile subtract all " + group->names[igroup] + ")";
             error->all(FLERR, msg.c_str());
+        }
+    }
+}
+
+void FixFrozen::excludeFromMeshWalls()
+{
+    // A mesh wall's neighbour list (fix neighlist/mesh, one per fix
+    // mesh/surface used by a wall/gran) takes the atoms of a mask: the mesh
+    // fix's group, with the wall fix's group *index* OR-ed in as if it were
+    // a bitmask (LIGGGHTS 3.8, FixMeshSurface::createWallNeighList). Frozen
+    // atoms against a wall never move and their forces are not used, yet
+    // every step resolves their contacts with each triangle near them: the
+    // bed's beads along the column wall cost more than the fines. Their
+    // group's bit is taken out of the mask; if the mask still holds group
+    // 'all' (bit 1), every atom stays listed, and the input is told how to
+    // avoid it.
+    for (int f = 0; f < modify->nfix; ++f)
+    {
+        if (std::strcmp(modify->fix[f]->style, "neighlist/mesh") != 0) continue;
+        auto* list = static_cast<FixNeighlistMesh*>(modify->fix[f]);
+        list->groupbit_wall_mesh &= ~groupbit;
+        if ((list->groupbit_wall_mesh & group->bitmask[0]) && comm->me == 0 && !warned_)
+        {
+            const std::string msg = std::string(styleName) + " (id " + id + "): the mesh wall of fix " +
+                                    list->id + " lists every atom, the frozen ones too, for wall contacts: "
+                                    "give its fix mesh/surface the moving particles' group (e.g. "
+                                    "'fix walls fines mesh/surface ...'), and to its wall/gran a group "
+                                    "defined at an even position (LIGGGHTS 3.8 ORs the wall fix's group "
+                                    "index into the mask as if it were a bitmask: an odd index adds group all)";
+            error->warning(FLERR, msg.c_str());
+            warned_ = true;
         }
     }
 }

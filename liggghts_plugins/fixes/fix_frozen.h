@@ -6,7 +6,9 @@
 // `fix freeze` LIGGGHTS' granular pair looks for (that is what gives
 // m* = m_other) and, with exclude_pairs yes (the default), removes
 // frozen-frozen pairs from the neighbour lists (`neigh_modify exclude group
-// GROUP GROUP`), which otherwise dominate the cost of a large bed.
+// GROUP GROUP`), which otherwise dominate the cost of a large bed, and
+// the frozen atoms from the mesh walls' neighbour lists (their contacts with
+// a wall would be resolved every step for nothing).
 // It refuses any time integrator whose group holds frozen atoms.
 #ifndef BEDFLOW_FIX_FROZEN_H
 #define BEDFLOW_FIX_FROZEN_H
@@ -29,7 +31,10 @@ public:
     void setup(int) override;
 
 private:
+    void excludeFromMeshWalls();
+
     bool excludePairs_ = true;
+    bool warned_ = false;
     std::string freezeId_;
 };
 

@@ -209,6 +209,8 @@ bedflow_bad_input(advisor_gas_missing_viscosity "fix adv all bedflow/advisor gas
 
 # Frozen-frozen pairs stay out of the neighbour lists (and in with exclude_pairs no)
 bedflow_lg_case(frozen_pairs_excluded check_frozen_pairs.py)
+# ... and frozen atoms out of the mesh walls' neighbour lists
+bedflow_lg_case(frozen_wall_excluded check_frozen_wall.py)
 bedflow_lg_case(inject_mass_flux_area check_inject.py ARGS --kind mass_flux --rate 5 --area 1e-4)
 
 # The advisor counts the shorter no-tension contact: at dt 4.8e-7 s the

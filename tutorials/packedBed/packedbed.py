@@ -331,6 +331,17 @@ def setup(case, mode, mesh="ogrid"):
         m["inject"] = min(m["inject"], m["end"])
         # the end is a written time (the state to look at or resume from)
         m["write"] = m["end"] / math.ceil(m["end"] / m["write"] - 1e-9)
+    resumed = os.environ.get("BEDFLOW_RESUME_FROM")
+    if resumed:
+        # ./Allrun --resume (runCase): OpenFOAM counts written times from the
+        # start time, so the span from the resumed time to the end is cut
+        # into whole write intervals, and the end is written
+        t0 = float(resumed)
+        if not m["end"] > t0 + 1e-9:
+            sys.exit(f"packedbed.py setup: --resume from t = {resumed} s: the end time {m['end']:g} s is not"
+                     " after it; set a later end with BEDFLOW_END_TIME=T")
+        span = m["end"] - t0
+        m["write"] = span / math.ceil(span / m["write"] - 1e-9)
     top, areas, taps = mode_geometry(mode, c["model"])
     zTop = top + m["free"]
     bm, dxMesh, nzMesh = box_mesh(zTop, m["nBox"])
@@ -379,7 +390,7 @@ def setup(case, mode, mesh="ogrid"):
     sample = max(1, round(0.002 / m["cfdDt"])) if mode != "smoke" else 1
     of = ["// Numbers of this case and mode (written by ../packedbed.py setup), read by controlDict",
           f"endTime         {m['end']};", f"deltaT          {m['cfdDt']};   // {round(m['cfdDt'] / m['demDt'])} DEM steps",
-          f"writeInterval   {m['write']};", f"sampleEvery     {sample};   // CFD steps between pressure samples",
+          f"writeInterval   {m['write']:.12g};", f"sampleEvery     {sample};   // CFD steps between pressure samples",
           f"rWallProbe      {R_COL - 0.75 * dx:.6g};   // in the wall's cell layer [m]",
           f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
