@@ -19,9 +19,11 @@
                                      share of the injected fines held in area 2
                                      and carried above it, per case, at the end
                                      of each run or at time T [s]
-  packedbed.py ordering [--time T] CASEDIR...
+  packedbed.py ordering [--time T] [--available] CASEDIR...
                                      the study's ordering of cases 1-3 on those
-                                     shares (exit 1 if a check fails)
+                                     shares (exit 1 if a check fails; a check
+                                     whose case is not given fails, or with
+                                     --available is skipped)
 
 Geometry (z up, origin at the bottom of the diffuser): conical diffuser
 0.040 -> 0.100 over 0.05196 filled with 12 mm beads, column of 0.100.
@@ -841,34 +843,45 @@ def fractions(dirs, at=None):
     return out
 
 
-def ordering(dirs, at=None):
+def ordering(dirs, at=None, available=False):
     """The study's qualitative ordering (issue 6) on finished runs of cases
     1, 2 and 3 (in any order; their setup.env names them): the share of the
     injected fines held in area 2 orders case 3 > case 1 > case 2; the share
     carried above area 2 is at least 3 times larger in case 2 than in case 1
-    and smallest in case 3. Prints each check; returns the number failed
-    (a missing case fails the checks that need it)."""
+    and smallest in case 3 (the pair case 2 / case 3 first, which the rest
+    implies). Prints each check; returns the number failed (a missing case
+    fails the checks that need it; with `available` they are skipped)."""
     got = {}
     for d in dirs:
         name = read_env(pathlib.Path(d).resolve()).get("CASE")
         (_, f2, above), = fractions([d], at)
         got[name] = (f2, above)
     checks = [
+        ("area 2: case3 > case2", ("case3", "case2"), lambda a, b: a[0] > b[0]),
+        ("above area 2: case2 > case3", ("case2", "case3"), lambda a, b: a[1] > b[1]),
         ("area 2: case3 > case1", ("case3", "case1"), lambda a, b: a[0] > b[0]),
         ("area 2: case1 > case2", ("case1", "case2"), lambda a, b: a[0] > b[0]),
         ("above area 2: case2 >= 3 x case1", ("case2", "case1"), lambda a, b: a[1] >= 3 * b[1] and a[1] > 0),
         ("above area 2: case3 smallest", ("case3", "case1"), lambda a, b: a[1] < b[1] and a[1] < got.get("case2", (0, 1))[1]),
     ]
-    failed = 0
+    failed, checked = 0, 0
     for label, (x, y), test in checks:
         if x not in got or y not in got:
-            print(f"ordering: {label}: MISSING ({', '.join(c for c in (x, y) if c not in got)} not given)")
-            failed += 1
+            missing = ", ".join(c for c in (x, y) if c not in got)
+            if available:
+                print(f"ordering: {label}: not checked ({missing} not given)")
+            else:
+                print(f"ordering: {label}: MISSING ({missing} not given)")
+                failed += 1
             continue
         ok = test(got[x], got[y])
+        checked += 1
         print(f"ordering: {label}: {'ok' if ok else 'FAIL'} ({x}: {100 * got[x][0]:.2f} % / {100 * got[x][1]:.2f} %, "
               f"{y}: {100 * got[y][0]:.2f} % / {100 * got[y][1]:.2f} %; held in area 2 / carried above)")
         failed += 0 if ok else 1
+    if not checked:
+        print("ordering: FAIL: no check had both its cases (give runs of at least two of cases 1-3)")
+        failed += 1
     return failed
 
 
@@ -893,12 +906,16 @@ if __name__ == "__main__":
                 sys.exit(f"packedbed.py {cmd}: --time needs a time in seconds, got "
                          f"'{' '.join(args[1:2])}'")
             args = args[2:]
-        if not args:
-            sys.exit(f"usage: packedbed.py {cmd} [--time T] CASEDIR...")
+        available = cmd == "ordering" and args[:1] == ["--available"]
+        if available:
+            args = args[1:]
+        if not args or args[0].startswith("--"):
+            sys.exit(f"usage: packedbed.py {cmd} [--time T]{' [--available]' if cmd == 'ordering' else ''} CASEDIR..."
+                     + (f" (got '{args[0]}')" if args else ""))
         if cmd == "fractions":
             fractions(args, at)
         else:
-            sys.exit(1 if ordering(args, at) else 0)
+            sys.exit(1 if ordering(args, at, available) else 0)
     elif cmd == "check":
         sys.exit(check())
     else:
