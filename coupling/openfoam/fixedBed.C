@@ -89,8 +89,6 @@ Foam::bedflow::fixedBed::fixedBed
     mesh_(mesh),
     props_(props),
     drag_(::bedflow::coupling::DragLawRegistry::builtIn().create(props.dragLaw)),
-    cellParticles_(mesh.nCells()),
-    cellShares_(mesh.nCells()),
     nParticles_(0),
     nOutside_(0),
     volumeInMesh_(0)
@@ -139,6 +137,9 @@ Foam::bedflow::fixedBed::fixedBed
       : scalarList(centres.size(), 0.0)
     );
 
+    // per local cell: the particles with points in it and their shares
+    List<DynamicList<label>> cellParticles(mesh.nCells());
+    List<DynamicList<scalar>> cellShares(mesh.nCells());
     label nLocated = 0;
     scalarList placed(centres.size(), 0.0);  // per particle: share located on this rank
     forAll(centres, particlei)
@@ -163,8 +164,8 @@ Foam::bedflow::fixedBed::fixedBed
             if (celli >= 0)
             {
                 hint = celli;
-                cellParticles_[celli].append(particlei);
-                cellShares_[celli].append(sp.share);
+                cellParticles[celli].append(particlei);
+                cellShares[celli].append(sp.share);
                 placed[particlei] += sp.share;
             }
         }
@@ -183,11 +184,11 @@ Foam::bedflow::fixedBed::fixedBed
     // image's part (tutorials/validation/ergun writes them).
     if (props.fixedBedSmoothingLength > 0)
     {
-        forAll(cellParticles_, celli)
+        forAll(cellParticles, celli)
         {
-            forAll(cellParticles_[celli], k)
+            forAll(cellParticles[celli], k)
             {
-                cellShares_[celli][k] /= placed[cellParticles_[celli][k]];
+                cellShares[celli][k] /= placed[cellParticles[celli][k]];
             }
         }
         forAll(placed, i)
@@ -205,35 +206,19 @@ Foam::bedflow::fixedBed::fixedBed
         }
     }
 
-    // the bed's solid fraction and its volume inside the mesh, as the void
-    // fraction counts them; the bed never moves, so once
-    alphaBed_.setSize(mesh.nCells());
-    const scalarField& V = mesh.V();
-    forAll(alphaBed_, celli)
-    {
-        scalar vol = 0;
-        forAll(cellParticles_[celli], k)
-        {
-            vol += cellShares_[celli][k]
-                *constant::mathematical::pi/6*pow3(diameters_[cellParticles_[celli][k]]);
-        }
-        alphaBed_[celli] = vol/V[celli];
-    }
-    volumeInMesh_ = gSum(alphaBed_*V);
-
     // The drag law depends on a bead only through its diameter: per cell,
     // one volume per distinct diameter (a bed holds a few sizes, a cell
     // tens of beads' shares), so that each CFD step evaluates the law a few
     // times per cell instead of once per share
     cellDiameters_.setSize(mesh.nCells());
     cellVolumes_.setSize(mesh.nCells());
-    forAll(cellParticles_, celli)
+    forAll(cellParticles, celli)
     {
         DynamicList<scalar> ds, vs;
-        forAll(cellParticles_[celli], k)
+        forAll(cellParticles[celli], k)
         {
-            const scalar d = diameters_[cellParticles_[celli][k]];
-            const scalar v = cellShares_[celli][k]*constant::mathematical::pi/6*pow3(d);
+            const scalar d = diameters_[cellParticles[celli][k]];
+            const scalar v = cellShares[celli][k]*constant::mathematical::pi/6*pow3(d);
             const label j = ds.find(d);
             if (j < 0)
             {
@@ -248,8 +233,16 @@ Foam::bedflow::fixedBed::fixedBed
         cellDiameters_[celli].transfer(ds);
         cellVolumes_[celli].transfer(vs);
     }
-    cellParticles_.clear();
-    cellShares_.clear();
+
+    // the bed's solid fraction and its volume inside the mesh, as the void
+    // fraction counts them; the bed never moves, so once
+    alphaBed_.setSize(mesh.nCells());
+    const scalarField& V = mesh.V();
+    forAll(alphaBed_, celli)
+    {
+        alphaBed_[celli] = sum(cellVolumes_[celli])/V[celli];
+    }
+    volumeInMesh_ = gSum(alphaBed_*V);
 
     Info<< "fixedBed: " << nParticles_ << " particles from " << file
         << ", void-fraction model " << props.fixedBedVoidFraction

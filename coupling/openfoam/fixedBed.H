@@ -43,12 +43,8 @@ class fixedBed
     const couplingProperties& props_;
     std::unique_ptr<::bedflow::coupling::DragLaw> drag_;
 
-    //- Per local cell: the particles with points in it and their shares
-    List<DynamicList<label>> cellParticles_;
-    List<DynamicList<scalar>> cellShares_;
     //- Per local cell: the beads' distinct diameters and the volume of
-    //  each (shares summed; built at construction, when the lists above
-    //  are cleared)
+    //  each (their shares summed; built at construction)
     List<scalarList> cellDiameters_;
     List<scalarList> cellVolumes_;
     scalarField diameters_;
