@@ -6,9 +6,12 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_neighlist_mesh.h"
+#include "force.h"
 #include "group.h"
 #include "modify.h"
+#include "neigh_list.h"
 #include "neighbor.h"
+#include "pair.h"
 
 #include <mpi.h>
 
@@ -33,16 +36,22 @@ FixFrozen::FixFrozen(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), f
         const std::string key = args.keyword();
         if (key == "exclude_pairs")
             excludePairs_ = args.onOff(key);
+        else if (key == "prune_list")
+            pruneList_ = args.onOff(key);
         else
-            args.unknown(key, "exclude_pairs");
+            args.unknown(key, "exclude_pairs, prune_list");
     }
+    vector_flag = 1;
+    size_vector = 2;
+    global_freq = 1;
+    extvector = 0;
     if (igroup == 0)
         args.failMessage("group 'all' cannot be frozen: nothing would move; give the bed's group");
 }
 
 int FixFrozen::setmask()
 {
-    return 0;
+    return pruneList_ ? LAMMPS_NS::FixConst::PRE_FORCE : 0;
 }
 
 void FixFrozen::post_create()
@@ -141,6 +150,71 @@ void FixFrozen::setup(int)
         atom->v[i][0] = atom->v[i][1] = atom->v[i][2] = 0.0;
         if (atom->omega) atom->omega[i][0] = atom->omega[i][1] = atom->omega[i][2] = 0.0;
     }
+}
+
+void FixFrozen::setup_pre_force(int)
+{
+    compactPairList();
+}
+
+void FixFrozen::pre_force(int)
+{
+    if (neighbor->ago == 0) compactPairList();
+}
+
+void FixFrozen::compactPairList()
+{
+    // With frozen-frozen pairs excluded, most bed atoms own no pair, yet
+    // LIGGGHTS' granular pair (and its contact history) visits every atom of
+    // the list's ilist each step. The atoms kept: those that own a pair, the
+    // local partners of those pairs (FixContactHistory::pre_exchange stores
+    // each contact on both partners and gives page space only to listed
+    // atoms), and the last atom listed (it takes ilist[inum-1]+1 as the
+    // number of local atoms the list was built over). The order stays
+    // ascending, as built.
+    Pair* pair = force->pair;
+    if (!pair || !pair->list) return;
+    NeighList* list = pair->list;
+    const int inum = list->inum;
+    double counts[2] = {0.0, static_cast<double>(inum)};
+    if (inum == 0)
+    {
+        MPI_Allreduce(counts, listed_counts_, 2, MPI_DOUBLE, MPI_SUM, world);
+        return;
+    }
+    int* ilist = list->ilist;
+    const int last = ilist[inum - 1];
+    listed_.assign(static_cast<std::size_t>(last) + 1, 0);
+    for (int ii = 0; ii < inum; ++ii)
+    {
+        const int i = ilist[ii];
+        const int n = list->numneigh[i];
+        if (n == 0) continue;
+        listed_[i] = 1;
+        const int* jlist = list->firstneigh[i];
+        for (int jj = 0; jj < n; ++jj)
+        {
+            const int j = jlist[jj] & NEIGHMASK;
+            if (j <= last) listed_[j] = 1;
+        }
+    }
+    listed_[last] = 1;
+    int kept = 0;
+    for (int ii = 0; ii < inum; ++ii)
+        if (listed_[ilist[ii]]) ilist[kept++] = ilist[ii];
+    list->inum = kept;
+    // lists that copy the pair's (a fix's or compute's perpetual granular
+    // request, e.g. bedflow/contactforce) share its ilist but took its inum
+    // at the build: they follow
+    for (int k = 0; k < neighbor->nlist; ++k)
+        if (neighbor->lists[k] && neighbor->lists[k]->listcopy == list) neighbor->lists[k]->inum = kept;
+    counts[0] = kept;
+    MPI_Allreduce(counts, listed_counts_, 2, MPI_DOUBLE, MPI_SUM, world);
+}
+
+double FixFrozen::compute_vector(int i)
+{
+    return (i == 0 || i == 1) ? listed_counts_[i] : 0.0;
 }
 
 }  // namespace bedflow

@@ -1,4 +1,4 @@
-// fix ID GROUP bedflow/frozen [exclude_pairs yes|no]
+// fix ID GROUP bedflow/frozen [exclude_pairs yes|no] [prune_list yes|no]
 //
 // A restrained (frozen) bed: the atoms of GROUP are never integrated and stay
 // bitwise still, yet take part in contacts as infinite-mass partners (the
@@ -8,7 +8,11 @@
 // frozen-frozen pairs from the neighbour lists (`neigh_modify exclude group
 // GROUP GROUP`), which otherwise dominate the cost of a large bed, and
 // the frozen atoms from the mesh walls' neighbour lists (their contacts with
-// a wall would be resolved every step for nothing).
+// a wall would be resolved every step for nothing). After each neighbour
+// build it also drops from the pair's list the atoms that own no pair and
+// are no one's partner (the frozen bed away from the mobile particles):
+// LIGGGHTS' granular pair visits every listed atom each step, and a bed of
+// 100,000 beads around 4,000 fines made that a third of the DEM's time.
 // It refuses any time integrator whose group holds frozen atoms.
 #ifndef BEDFLOW_FIX_FROZEN_H
 #define BEDFLOW_FIX_FROZEN_H
@@ -16,6 +20,7 @@
 #include "fix.h"
 
 #include <string>
+#include <vector>
 
 namespace bedflow
 {
@@ -29,13 +34,20 @@ public:
     void post_create() override;
     void init() override;
     void setup(int) override;
+    void setup_pre_force(int) override;
+    void pre_force(int) override;
+    double compute_vector(int i) override;
 
 private:
     void excludeFromMeshWalls();
+    void compactPairList();
 
     bool excludePairs_ = true;
+    bool pruneList_ = true;
+    double listed_counts_[2] = {0.0, 0.0};
     bool warned_ = false;
     std::string freezeId_;
+    std::vector<char> listed_;
 };
 
 }  // namespace bedflow

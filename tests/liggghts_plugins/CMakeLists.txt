@@ -114,7 +114,7 @@ bedflow_bad_input(advisor_missing_value "fix adv all bedflow/advisor fall_height
 bedflow_bad_input(advisor_expect_bad_type "fix adv all bedflow/advisor expect 7 0.001 1000"
   --var e=0.5 --expect "keyword 'expect (type)' has value '7'" --expect "allowed: an atom type 1..2")
 bedflow_bad_input(frozen_unknown_keyword "fix bedfix bed bedflow/frozen exclude yes"
-  --var e=0.5 --expect "fix bedflow/frozen (id bedfix): unknown keyword 'exclude'" --expect "allowed keywords: exclude_pairs")
+  --var e=0.5 --expect "fix bedflow/frozen (id bedfix): unknown keyword 'exclude'" --expect "allowed keywords: exclude_pairs, prune_list")
 bedflow_bad_input(frozen_group_all "fix bedfix all bedflow/frozen"
   --var e=0.5 --expect "fix bedflow/frozen (id bedfix): group 'all' cannot be frozen")
 bedflow_bad_input(frozen_but_integrated "fix bedfix bed bedflow/frozen\nfix nve2 all nve/sphere"
@@ -211,6 +211,9 @@ bedflow_bad_input(advisor_gas_missing_viscosity "fix adv all bedflow/advisor gas
 bedflow_lg_case(frozen_pairs_excluded check_frozen_pairs.py)
 # ... and frozen atoms out of the mesh walls' neighbour lists
 bedflow_lg_case(frozen_wall_excluded check_frozen_wall.py)
+# ... and the bed beads that touch no mobile particle out of the pair's list,
+# without changing a bit of the motion (1 and 2 ranks)
+bedflow_lg_case(frozen_list_pruned check_frozen_prune.py PARALLEL)
 bedflow_lg_case(inject_mass_flux_area check_inject.py ARGS --kind mass_flux --rate 5 --area 1e-4)
 
 # The advisor counts the shorter no-tension contact: at dt 4.8e-7 s the
