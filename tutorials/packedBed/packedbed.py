@@ -837,25 +837,54 @@ def fractions(dirs, at=None):
             sys.exit(f"{d}: no fines injected by t = {float(fines['time']):g} s: no shares to give")
         f2 = vol(2) / injected
         above = (sum(vol(k) for k in (3, 4, 5)) + (int(fines["escaped"]) + int(fines["present"])) * vFine) / injected
-        out.append((d.name, f2, above))
+        deep = deep_share(d, g, float(hold["time"]), int(fines["injected"]))
+        out.append((d.name, f2, above, deep))
         print(f"{d.name}: t = {float(hold['time']):g} s, {fines['injected']} fines injected: "
-              f"{100 * f2:.2f} % held in area 2, {100 * above:.2f} % carried above it")
+              f"{100 * f2:.2f} % held in area 2, {100 * above:.2f} % carried above it"
+              + (f"; {100 * deep:.2f} % more than {100 * DEPTH_MATCHED:.1f} cm into the alumina" if deep is not None
+                 else f"; no fines dump VTK/fines_*.vtk at t = {float(hold['time']):g} s for the depth"))
     return out
 
 
-def ordering(dirs, at=None, available=False):
+# Depth into the alumina at which a model-B fine leaves area 2 (0.197 - 0.172):
+# model A's fines must cross 0.145 to leave it, so "carried above area 2"
+# compares different depths across the models; this share compares one.
+DEPTH_MATCHED = AREAS[2] - Z_EXTRA_TOP
+
+
+def deep_share(d, g, t, injected):
+    """Share of the injected fines more than DEPTH_MATCHED above the bottom of
+    the alumina (zExtra) at time t, from the fines' VTK dump of that time
+    (LIGGGHTS step t / demDt), the escaped ones (fines.csv) counted deep;
+    None without that dump."""
+    path = d / "VTK" / f"fines_{round(t / g['demDt'])}.vtk"
+    if not path.is_file() or injected == 0:
+        return None
+    words = path.read_text().split()
+    k = words.index("POINTS")
+    n = int(words[k + 1])
+    z = [float(words[k + 3 + 3 * i + 2]) for i in range(n)]
+    escaped = injected - n
+    return (sum(1 for v in z if v > g["zExtra"] + DEPTH_MATCHED) + escaped) / injected
+
+
+def ordering(dirs, at=None, available=False, xfail=()):
     """The study's qualitative ordering (issue 6) on finished runs of cases
     1, 2 and 3 (in any order; their setup.env names them): the share of the
     injected fines held in area 2 orders case 3 > case 1 > case 2; the share
     carried above area 2 is at least 3 times larger in case 2 than in case 1
     and smallest in case 3 (the pair case 2 / case 3 first, which the rest
     implies). Prints each check; returns the number failed (a missing case
-    fails the checks that need it; with `available` they are skipped)."""
-    got = {}
+    fails the checks that need it; with `available` they are skipped). A
+    check whose label contains one of `xfail` is a known disagreement with
+    the study (docs/results.md says why): it is run and printed, as XFAIL
+    or XPASS, and not counted."""
+    got, deeps = {}, {}
     for d in dirs:
         name = read_env(pathlib.Path(d).resolve()).get("CASE")
-        (_, f2, above), = fractions([d], at)
+        (_, f2, above, deep), = fractions([d], at)
         got[name] = (f2, above)
+        deeps[name] = deep
     checks = [
         ("area 2: case3 > case2", ("case3", "case2"), lambda a, b: a[0] > b[0]),
         ("above area 2: case2 > case3", ("case2", "case3"), lambda a, b: a[1] > b[1]),
@@ -864,6 +893,10 @@ def ordering(dirs, at=None, available=False):
         ("above area 2: case2 >= 3 x case1", ("case2", "case1"), lambda a, b: a[1] >= 3 * b[1] and a[1] > 0),
         ("above area 2: case3 smallest", ("case3", "case1"), lambda a, b: a[1] < b[1] and a[1] < got.get("case2", (0, 1))[1]),
     ]
+    for k in xfail:
+        if not any(k in label for label, _, _ in checks):
+            sys.exit(f"packedbed.py ordering: --xfail '{k}' names no check; the checks: "
+                     + "; ".join(label for label, _, _ in checks))
     failed, checked = 0, 0
     for label, (x, y), test in checks:
         if x not in got or y not in got:
@@ -875,13 +908,25 @@ def ordering(dirs, at=None, available=False):
                 failed += 1
             continue
         ok = test(got[x], got[y])
-        checked += 1
-        print(f"ordering: {label}: {'ok' if ok else 'FAIL'} ({x}: {100 * got[x][0]:.2f} % / {100 * got[x][1]:.2f} %, "
+        known = any(k in label for k in xfail)
+        verdict = ("XPASS (a known disagreement no longer seen: update docs/results.md)" if ok else
+                   "XFAIL (a known disagreement with the study: docs/results.md)") if known else \
+            ("ok" if ok else "FAIL")
+        checked += 0 if known else 1
+        print(f"ordering: {label}: {verdict} ({x}: {100 * got[x][0]:.2f} % / {100 * got[x][1]:.2f} %, "
               f"{y}: {100 * got[y][0]:.2f} % / {100 * got[y][1]:.2f} %; held in area 2 / carried above)")
-        failed += 0 if ok else 1
+        failed += 0 if ok or known else 1
     if not checked:
         print("ordering: FAIL: no check had both its cases (give runs of at least two of cases 1-3)")
         failed += 1
+    # the same comparison at one depth into the alumina (model A's fines have
+    # 14.5 cm to cross to leave area 2, model B's 2.5): reported, not checked
+    known = {c: v for c, v in deeps.items() if v is not None}
+    if len(known) > 1:
+        order = sorted(known, key=known.get)
+        print(f"ordering (not checked): more than {100 * DEPTH_MATCHED:.1f} cm into the alumina: "
+              + ", ".join(f"{c} {100 * known[c]:.2f} %" for c in sorted(known))
+              + f"; smallest in {order[0]}")
     return failed
 
 
@@ -906,16 +951,23 @@ if __name__ == "__main__":
                 sys.exit(f"packedbed.py {cmd}: --time needs a time in seconds, got "
                          f"'{' '.join(args[1:2])}'")
             args = args[2:]
-        available = cmd == "ordering" and args[:1] == ["--available"]
-        if available:
-            args = args[1:]
+        available, xfail = False, []
+        while cmd == "ordering" and args[:1] in (["--available"], ["--xfail"]):
+            if args[0] == "--available":
+                available, args = True, args[1:]
+                continue
+            if len(args) < 2 or args[1].startswith("--"):
+                sys.exit("packedbed.py ordering: --xfail needs (part of) a check's label, e.g. 'case3 smallest'")
+            xfail.append(args[1])
+            args = args[2:]
         if not args or args[0].startswith("--"):
-            sys.exit(f"usage: packedbed.py {cmd} [--time T]{' [--available]' if cmd == 'ordering' else ''} CASEDIR..."
+            sys.exit(f"usage: packedbed.py {cmd} [--time T]"
+                     f"{' [--available] [--xfail LABEL]...' if cmd == 'ordering' else ''} CASEDIR..."
                      + (f" (got '{args[0]}')" if args else ""))
         if cmd == "fractions":
             fractions(args, at)
         else:
-            sys.exit(1 if ordering(args, at, available) else 0)
+            sys.exit(1 if ordering(args, at, available, xfail) else 0)
     elif cmd == "check":
         sys.exit(check())
     else:
