@@ -71,13 +71,16 @@ CASES = {
 MODES = {
     # bed top, freeboard above it, fines count-rate factor, injection time,
     # end time, CFD deltaT, cells across the O-grid's inner square / radial /
-    # per 0.1 m of height (the fines' K and DEM step: fines_contact)
+    # per 0.1 m of height (the fines' K and DEM step: fines_contact), write
+    # interval, fines' batch interval (each batch forces a neighbour build
+    # over the whole frozen bed: in the quick mode one fine every 92 DEM
+    # steps made the builds 41 % of case 1's DEM; 0: each fine when due)
     "quick": dict(bedTop=0.247, free=0.02, nBox=10, rateFactor=10.0, inject=0.25, end=0.4,
                   cfdDt=2e-4, nIn=6, nR=3, nPer=12,
-                  write=0.1),
+                  write=0.1, injectEvery=0.001),
     "smoke": dict(bedTop=0.090, free=0.01, nBox=8, rateFactor=10.0, inject=0.003, end=0.003,
                   cfdDt=2e-4, nIn=4, nR=2, nPer=10,
-                  write=0.003),
+                  write=0.003, injectEvery=0.0),
     # the study's scale: the whole column, 30 s of injection at the study's
     # count rate, its CFD step; cells of 10 mm as in the quick mode (the
     # study's polar grid has 3.9 mm x 4.2 mm, but at 4.17 mm the divided
@@ -86,7 +89,7 @@ MODES = {
     # BEDFLOW_END_TIME=T stops at T (the stretch of docs/cluster.md)
     "full": dict(bedTop=Z_COL_TOP, free=0.02, nBox=10, rateFactor=1.0, inject=30.0, end=30.0,
                  cfdDt=1e-4, nIn=8, nR=4, nPer=24,
-                 write=0.5),
+                 write=0.5, injectEvery=0.0),
 }
 # model A's alumina (2.6 mm) is ten times as many beads per volume as
 # model B's: its smoke bed is thinner (the pour's cost)
@@ -366,7 +369,7 @@ def setup(case, mode, mesh="ogrid"):
         "zCone": Z_CONE, "zExtra": extraTop, "zBed": top, "zTop": zTop, "rIn": R_IN, "rCol": R_COL,
         "dDiff": D_DIFFUSER, "dExtra": D_EXTRA, "rhoSteel": RHO_STEEL, "dAlu": c["D"], "rhoAlu": c["rhoD"],
         "dFine": c["d"], "rhoFine": c["rhod"], "Kf": m["Kf"], "demDt": f"{m['demDt']:.12g}",
-        "fineRate": rate, "injectStop": m["inject"],
+        "fineRate": rate, "injectStop": m["inject"], "injectEvery": m["injectEvery"],
         "nDiff": math.ceil(1.3 * 0.55 * area_volume(0, Z_CONE) / (math.pi / 6 * D_DIFFUSER ** 3)),
         "nExtra": math.ceil(1.15 * 0.6 * area_volume(Z_CONE, extraTop) / (math.pi / 6 * D_EXTRA ** 3)),
         "nAlu": math.ceil(1.15 * 0.6 * area_volume(extraTop, top) / (math.pi / 6 * c["D"] ** 3)),
@@ -397,7 +400,7 @@ def setup(case, mode, mesh="ogrid"):
           f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
-    (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx))
+    (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx, 0.012 if mode == "full" else 0.008))
     env = {"CASE": case, "MODE": mode, "MESH": mesh, "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
@@ -427,7 +430,7 @@ def setup(case, mode, mesh="ogrid"):
     print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
     if mesh == "ogrid":
         print(f"- CFD: O-grid of the cone and column (study: a polar grid 150 x 12 x 42), deltaT {m['cfdDt']:g} s"
-              " (deck: 1e-4); fixed bed: voidFraction spread, smoothed over 8 mm,")
+              f" (deck: 1e-4); fixed bed: voidFraction spread, smoothed over {12 if mode == 'full' else 8} mm,")
         print("  pressureGradient cellCentred (constant/meshCoupling); BEDFLOW_MESH=stepped: a stair-stepped mesh")
     else:
         print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
@@ -438,10 +441,13 @@ def setup(case, mode, mesh="ogrid"):
     print(f"  beads overlap < 5 %; the bed is then frozen. Gas: {flow:.4g} m3/s (u_f {c['uf']} m/s)")
 
 
-def mesh_coupling(mesh, dx):
+def mesh_coupling(mesh, dx, bedSmoothing=0.008):
     """constant/meshCoupling, included by couplingProperties: the coupling
     settings that depend on the gas mesh. dx: the stair-stepped mesh's cell
-    (the O-grid's core cell) [m]."""
+    (the O-grid's core cell) [m]; bedSmoothing: the fixed bed's smoothing
+    length on the O-grid [m] (the full mode's layers are 4.2 mm tall, the
+    quick mode's 8.3 mm: over a 16 mm sphere a 12 mm diffuser bead still
+    left a full-mode cell alpha_f 0.057, below the floor 0.1)."""
     head = ("// The coupling settings of this gas mesh (written by ../packedbed.py setup;\n"
             "// included at the top of couplingProperties, whose keys override these)\n"
             f"smoothingLength {dx:.4g};   // fines: volume and drag spread over one cell [m]\n")
@@ -453,7 +459,7 @@ def mesh_coupling(mesh, dx):
             "fixedBed\n{\n"
             "    voidFraction    spread;     // beads over the cells they overlap (computed once): the\n"
             "                                // cone's cells are smaller than the 12 mm diffuser beads\n"
-            "    smoothingLength 0.008;      // each bead over a 16 mm sphere: the cone's cells are ~5 mm\n"
+            f"    smoothingLength {bedSmoothing:g};      // each bead over a {2000 * bedSmoothing:g} mm sphere: the cone's cells are ~5 mm\n"
             "}\n")
     return head + ("voidFraction    divided;    // 48 points per particle: beads are 0.6-1.6 cells wide\n"
                    "pressureGradient faceFlux;  // the default: cubic cells\n")
