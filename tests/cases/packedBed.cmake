@@ -61,29 +61,28 @@ foreach(c case1 case2 case3 case4 case5)
     set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES LABELS "full" TIMEOUT 36000)
 endforeach()
 
-# Cases 2 and 3 in quick mode (CI, label case; minutes each since the
-# frozen beads left the walls' neighbour lists) and case 1 (opt-in, label
-# full: its quick bed is about 100,000 alumina beads, whose pour alone takes
-# over half an hour here), each checked by its Allrun (mass balance exact,
-# CSV headers, plots); then the study's ordering of them (packedbed.py
-# ordering: held in area 2 case3 > case1 > case2, carried above area 2
-# case2 >= 3 x case1 and smallest in case3). CI checks the pair it has:
-# case 3 holds more in area 2 than case 2, case 2 carries more above it.
+# Cases 1, 2 and 3 in quick mode (CI, label case), each checked by its
+# Allrun (mass balance exact, CSV headers, plots); case 1 on 2 ranks, pour
+# included (its quick bed is about 100,000 alumina beads). Then the study's
+# ordering of them (packedbed.py ordering: held in area 2 case3 > case1 >
+# case2, carried above area 2 case2 >= 3 x case1 and smallest in case3).
+# 'case3 smallest' is a known disagreement of the quick mode (XFAIL, printed,
+# not counted: in 0.4 s no case-1 fine crosses model A's 14.5 cm of alumina
+# above the transition area, while case 3's need 2.5 cm; docs/results.md).
 foreach(c case1 case2 case3)
+    set(args)
+    if(c STREQUAL "case1")
+        set(args -np 2)
+    endif()
     add_test(NAME case.packedBed.${c}.quick
-             COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/tutorial.sh tutorials/packedBed/${c} ${CASE_WORK}/packedBed/${c}-quick)
-    set_tests_properties(case.packedBed.${c}.quick PROPERTIES TIMEOUT 36000
+             COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/tutorial.sh tutorials/packedBed/${c} ${CASE_WORK}/packedBed/${c}-quick ${args})
+    set_tests_properties(case.packedBed.${c}.quick PROPERTIES LABELS "case" TIMEOUT 3600
                          FIXTURES_SETUP packedBed_${c}_quick)
 endforeach()
-set_tests_properties(case.packedBed.case1.quick PROPERTIES LABELS "full")
-set_tests_properties(case.packedBed.case2.quick case.packedBed.case3.quick PROPERTIES LABELS "case" TIMEOUT 2400)
-add_test(NAME case.packedBed.ordering.case2case3
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/../../tutorials/packedBed/packedbed.py ordering --available
-                 ${CASE_WORK}/packedBed/case2-quick ${CASE_WORK}/packedBed/case3-quick)
-set_tests_properties(case.packedBed.ordering.case2case3 PROPERTIES LABELS "case" TIMEOUT 60
-                     FIXTURES_REQUIRED "packedBed_case2_quick;packedBed_case3_quick")
+set_tests_properties(case.packedBed.case1.quick PROPERTIES LABELS "case;parallel")
 add_test(NAME case.packedBed.ordering
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/../../tutorials/packedBed/packedbed.py ordering
+                 --xfail "case3 smallest"
                  ${CASE_WORK}/packedBed/case1-quick ${CASE_WORK}/packedBed/case2-quick ${CASE_WORK}/packedBed/case3-quick)
-set_tests_properties(case.packedBed.ordering PROPERTIES LABELS "full" TIMEOUT 60
+set_tests_properties(case.packedBed.ordering PROPERTIES LABELS "case" TIMEOUT 60
                      FIXTURES_REQUIRED "packedBed_case1_quick;packedBed_case2_quick;packedBed_case3_quick")
