@@ -861,7 +861,7 @@ DEPTH_MATCHED = AREAS[2] - Z_EXTRA_TOP
 def deep_share(d, g, t, injected):
     """Share of the injected fines more than DEPTH_MATCHED above the bottom of
     the alumina (zExtra) at time t, from the fines' VTK dump of that time
-    (LIGGGHTS step t / demDt), the escaped ones (fines.csv) counted deep;
+    (LIGGGHTS step t / demDt), the fines no longer in it (escaped: injected minus those in the dump) counted deep;
     None without that dump."""
     path = d / "VTK" / f"fines_{round(t / g['demDt'])}.vtk"
     if not path.is_file() or injected == 0:
