@@ -8,11 +8,15 @@
 // frozen-frozen pairs from the neighbour lists (`neigh_modify exclude group
 // GROUP GROUP`), which otherwise dominate the cost of a large bed, and
 // the frozen atoms from the mesh walls' neighbour lists (their contacts with
-// a wall would be resolved every step for nothing). After each neighbour
-// build it also drops from the pair's list the atoms that own no pair and
-// are no one's partner (the frozen bed away from the mobile particles):
-// LIGGGHTS' granular pair visits every listed atom each step, and a bed of
-// 100,000 beads around 4,000 fines made that a third of the DEM's time.
+// a wall would be resolved every step for nothing). With prune_list yes
+// (the default), after each neighbour build it drops from the pair's list
+// the atoms that own no pair and are no one's partner (the frozen bed away
+// from the mobile particles): LIGGGHTS' granular pair visits every listed
+// atom each step, and a bed of 100,000 beads around 4,000 fines made that a
+// third of the DEM's time. The forces are bitwise the same.
+// Output: compute_vector 1 = atoms in the pair's list after the last
+// pruning, 2 = before it (summed over ranks; both 0 with prune_list no or
+// before the first run).
 // It refuses any time integrator whose group holds frozen atoms.
 #ifndef BEDFLOW_FIX_FROZEN_H
 #define BEDFLOW_FIX_FROZEN_H

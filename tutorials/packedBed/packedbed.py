@@ -74,13 +74,14 @@ MODES = {
     # per 0.1 m of height (the fines' K and DEM step: fines_contact), write
     # interval, fines' batch interval (each batch forces a neighbour build
     # over the whole frozen bed: in the quick mode one fine every 92 DEM
-    # steps made the builds 41 % of case 1's DEM; 0: each fine when due)
+    # steps made the builds 41 % of case 1's DEM; 0: each fine when due),
+    # the fixed bed's smoothing length on the O-grid (mesh_coupling)
     "quick": dict(bedTop=0.247, free=0.02, nBox=10, rateFactor=10.0, inject=0.25, end=0.4,
                   cfdDt=2e-4, nIn=6, nR=3, nPer=12,
-                  write=0.1, injectEvery=0.001),
+                  write=0.1, injectEvery=0.001, bedSmoothing=0.008),
     "smoke": dict(bedTop=0.090, free=0.01, nBox=8, rateFactor=10.0, inject=0.003, end=0.003,
                   cfdDt=2e-4, nIn=4, nR=2, nPer=10,
-                  write=0.003, injectEvery=0.0),
+                  write=0.003, injectEvery=0.0, bedSmoothing=0.008),
     # the study's scale: the whole column, 30 s of injection at the study's
     # count rate, its CFD step; cells of 10 mm as in the quick mode (the
     # study's polar grid has 3.9 mm x 4.2 mm, but at 4.17 mm the divided
@@ -89,7 +90,7 @@ MODES = {
     # BEDFLOW_END_TIME=T stops at T (the stretch of docs/cluster.md)
     "full": dict(bedTop=Z_COL_TOP, free=0.02, nBox=10, rateFactor=1.0, inject=30.0, end=30.0,
                  cfdDt=1e-4, nIn=8, nR=4, nPer=24,
-                 write=0.5, injectEvery=0.0),
+                 write=0.5, injectEvery=0.0, bedSmoothing=0.012),
 }
 # model A's alumina (2.6 mm) is ten times as many beads per volume as
 # model B's: its smoke bed is thinner (the pour's cost)
@@ -400,7 +401,7 @@ def setup(case, mode, mesh="ogrid"):
           f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
-    (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx, 0.012 if mode == "full" else 0.008))
+    (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx, m["bedSmoothing"]))
     env = {"CASE": case, "MODE": mode, "MESH": mesh, "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
@@ -430,7 +431,7 @@ def setup(case, mode, mesh="ogrid"):
     print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
     if mesh == "ogrid":
         print(f"- CFD: O-grid of the cone and column (study: a polar grid 150 x 12 x 42), deltaT {m['cfdDt']:g} s"
-              f" (deck: 1e-4); fixed bed: voidFraction spread, smoothed over {12 if mode == 'full' else 8} mm,")
+              f" (deck: 1e-4); fixed bed: voidFraction spread, smoothed over {1000 * m['bedSmoothing']:g} mm,")
         print("  pressureGradient cellCentred (constant/meshCoupling); BEDFLOW_MESH=stepped: a stair-stepped mesh")
     else:
         print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
