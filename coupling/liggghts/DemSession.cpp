@@ -119,6 +119,8 @@ std::vector<ParticleRecord> DemSession::localParticles() const
     LAMMPS_NS::Atom* atom = impl_->lmp->atom;
     std::vector<ParticleRecord> out;
     impl_->lastOrder.clear();
+    out.reserve(atom->nlocal);
+    impl_->lastOrder.reserve(atom->nlocal);
     for (int i = 0; i < atom->nlocal; ++i) {
         if (!(atom->mask[i] & impl_->groupbit)) {
             continue;

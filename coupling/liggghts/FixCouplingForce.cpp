@@ -33,16 +33,33 @@ int FixCouplingForce::setmask()
 
 void FixCouplingForce::post_force(int)
 {
-    double** f = atom->f;
-    double** fc = property_->array_atom;
+    const int n = atom->nlocal;
+    if (n == 0)
+    {
+        return;
+    }
+    // LAMMPS allocates per-atom n x 3 arrays as one block (row i at 3 i):
+    // one flat pass the compiler vectorises. This pass runs on every DEM
+    // step; with the group test per atom it cost about 2.7 ns per atom
+    // (bench/coupling, 44k fines), as much as a fifth of the DEM's own step
+    double* __restrict f = atom->f[0];
+    const double* __restrict fc = property_->array_atom[0];
+    if (groupbit == 1)   // group all
+    {
+        for (int j = 0; j < 3*n; ++j)
+        {
+            f[j] += fc[j];
+        }
+        return;
+    }
     const int* mask = atom->mask;
-    for (int i = 0; i < atom->nlocal; ++i)
+    for (int i = 0; i < n; ++i)
     {
         if (mask[i] & groupbit)
         {
-            f[i][0] += fc[i][0];
-            f[i][1] += fc[i][1];
-            f[i][2] += fc[i][2];
+            f[3*i] += fc[3*i];
+            f[3*i + 1] += fc[3*i + 1];
+            f[3*i + 2] += fc[3*i + 2];
         }
     }
 }

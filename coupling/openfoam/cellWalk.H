@@ -11,6 +11,15 @@ namespace Foam
 namespace bedflow
 {
 
+//- Sf/|Sf| of every face of a static mesh, computed once for findCellFrom
+//  (the walk tests each face of a cell: without it every test takes a
+//  square root)
+inline vectorField faceUnitNormals(const polyMesh& mesh)
+{
+    return mesh.faceAreas()/mag(mesh.faceAreas());
+}
+
+
 //- The cell holding pt, -1 if none on this rank. From the hint cell (a
 //  particle's last cell, or the cell of its previous kernel point), a walk:
 //  in each cell the face whose plane pt lies furthest beyond leads to the
@@ -18,22 +27,28 @@ namespace bedflow
 //  convex cells) ends it. A point two or three cells from its hint is found
 //  in as many steps. A walk that meets a boundary face (a wall, or another
 //  rank's part) or does not settle, or no hint, hands over to the octree
-//  (polyMesh::findCell with CELL_TETS).
-inline label findCellFrom(const polyMesh& mesh, const point& pt, label hint)
+//  (polyMesh::findCell with CELL_TETS). nHat: faceUnitNormals(mesh).
+inline label findCellFrom
+(
+    const polyMesh& mesh,
+    const vectorField& nHat,
+    const point& pt,
+    label hint
+)
 {
     const labelUList& owner = mesh.faceOwner();
     const labelUList& neighbour = mesh.faceNeighbour();
     const vectorField& Cf = mesh.faceCentres();
-    const vectorField& Sf = mesh.faceAreas();
+    const cellList& cells = mesh.cells();
     constexpr label maxSteps = 16;
     label celli = hint;
     for (label step = 0; celli >= 0 && step < maxSteps; ++step)
     {
         scalar beyond = 0;
         label exitFace = -1;
-        for (const label facei : mesh.cells()[celli])
+        for (const label facei : cells[celli])
         {
-            const scalar d = (Sf[facei] & (pt - Cf[facei]))/mag(Sf[facei]);
+            const scalar d = nHat[facei] & (pt - Cf[facei]);
             const scalar outward = owner[facei] == celli ? d : -d;
             if (outward > beyond)
             {

@@ -30,12 +30,6 @@ double now()
 }
 
 
-Foam::label Foam::bedflow::demCoupling::locate(const point& pt, label hint) const
-{
-    return findCellFrom(mesh_, pt, hint);
-}
-
-
 Foam::bedflow::demCoupling::demCoupling
 (
     const fvMesh& mesh,
@@ -53,7 +47,8 @@ Foam::bedflow::demCoupling::demCoupling
     nDemSteps_(0),
     restarted_(false),
     minResponseTime_(VGREAT),
-    advised_(false)
+    advised_(false),
+    faceNormals_(faceUnitNormals(mesh))
 {
     // Without -parallel OpenFOAM leaves MPI alone: LIGGGHTS needs it
     int initialised = 0;
@@ -292,6 +287,63 @@ std::vector<double> Foam::bedflow::demCoupling::kernelRadiusOverCell
 }
 
 
+Foam::labelList Foam::bedflow::demCoupling::locateCentres()
+{
+    // Most steps the particles arrive in the last step's order: the tags
+    // are compared in place, and a table by tag is built only on a step
+    // where the order changed (a DEM re-sort, particles crossing ranks)
+    labelList centres(received_.size());
+    Map<label> cellByTag;
+    bool tableBuilt = false;
+    forAll(centres, k)
+    {
+        const auto& q = received_[k];
+        label hint = -1;
+        if (k < lastCell_.size() && lastTag_[k] == q.tag)
+        {
+            hint = lastCell_[k];
+        }
+        else
+        {
+            if (!tableBuilt)
+            {
+                cellByTag.resize(2*lastCell_.size() + 1);
+                forAll(lastCell_, i)
+                {
+                    if (lastCell_[i] >= 0)
+                    {
+                        cellByTag.set(label(lastTag_[i]), lastCell_[i]);
+                    }
+                }
+                tableBuilt = true;
+            }
+            hint = cellByTag.lookup(label(q.tag), -1);
+        }
+        // A particle new here: its neighbour in the DEM's order (inserted
+        // with it, or sorted next to it by position) is usually a few cells
+        // away; a walk that does not reach it goes to the octree
+        if (hint < 0 && k > 0)
+        {
+            hint = centres[k - 1];
+        }
+        centres[k] = findCellFrom
+        (
+            mesh_,
+            faceNormals_,
+            point(q.position[0], q.position[1], q.position[2]),
+            hint
+        );
+    }
+    lastTag_.resize(received_.size());
+    forAll(centres, k)
+    {
+        lastTag_[k] = received_[k].tag;
+    }
+    lastCell_ = centres;
+    return centres;
+}
+
+
 void Foam::bedflow::demCoupling::receive()
 {
     const scalar L = props_.smoothingLength;
@@ -307,21 +359,7 @@ void Foam::bedflow::demCoupling::receive()
             << " no gas and give none of their volume" << endl;
     }
 
-    labelList centres(received_.size());
-    forAll(centres, k)
-    {
-        const auto& q = received_[k];
-        const label tag = label(q.tag);
-        centres[k] = locate
-        (
-            point(q.position[0], q.position[1], q.position[2]),
-            lastCell_.lookup(tag, -1)
-        );
-        if (centres[k] >= 0)
-        {
-            lastCell_.set(tag, centres[k]);
-        }
-    }
+    const labelList centres(locateCentres());
     const std::vector<double> radiusOverCell(kernelRadiusOverCell(centres));
 
     kernelStart_.setSize(label(received_.size()) + 1);
@@ -349,7 +387,8 @@ void Foam::bedflow::demCoupling::receive()
             );
             const bool atCentre =
                 sp.offset[0] == 0 && sp.offset[1] == 0 && sp.offset[2] == 0;
-            const label celli = atCentre ? centre : locate(pt, hint);
+            const label celli =
+                atCentre ? centre : findCellFrom(mesh_, faceNormals_, pt, hint);
             if (celli >= 0)
             {
                 hint = celli;

@@ -94,10 +94,17 @@ class demCoupling
     mutable double demSeconds_ = 0, couplingSeconds_ = 0;
     mutable label couplingSteps_ = 0;
 
-    //- Last cell of each particle by tag, for tracking
-    Map<label> lastCell_;
+    //- Tracking: the tags and cells of the last step's received
+    //  particles, in the order they came
+    std::vector<std::int64_t> lastTag_;
+    labelList lastCell_;
 
-    label locate(const point& pt, label hint) const;
+    //- Sf/|Sf| of every face, for the cell walk (the mesh does not move)
+    const vectorField faceNormals_;
+
+    //- Per received particle: the cell holding its centre, -1 if none on
+    //  this rank, starting each walk from the particle's last cell
+    labelList locateCentres();
 
     //- Per received particle: kernel radius over the size of the cell
     //  holding its centre (collective), for the spread model's lattice;

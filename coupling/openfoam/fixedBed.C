@@ -141,6 +141,7 @@ Foam::bedflow::fixedBed::fixedBed
     List<DynamicList<label>> cellParticles(mesh.nCells());
     List<DynamicList<scalar>> cellShares(mesh.nCells());
     label nLocated = 0;
+    const vectorField nHat(faceUnitNormals(mesh));
     scalarList placed(centres.size(), 0.0);  // per particle: share located on this rank
     forAll(centres, particlei)
     {
@@ -160,7 +161,7 @@ Foam::bedflow::fixedBed::fixedBed
             (
                 c.x() + r*sp.offset[0], c.y() + r*sp.offset[1], c.z() + r*sp.offset[2]
             );
-            const label celli = findCellFrom(mesh, pt, hint);
+            const label celli = findCellFrom(mesh, nHat, pt, hint);
             if (celli >= 0)
             {
                 hint = celli;

@@ -76,8 +76,12 @@ std::vector<ParticleRecord> ParticleExchange::toCfd(
         }
     }
 
+    std::size_t nRouted = 0;
+    for (const auto& route : routes) nRouted += route.size();
     sendIndex_.clear();
+    sendIndex_.reserve(nRouted);
     std::vector<double> sendBuf;
+    sendBuf.reserve(nRouted * doublesPerRecord);
     for (int r = 0; r < nRanks_; ++r) {
         sendCounts_[r] = static_cast<int>(routes[r].size());
         for (std::size_t p : routes[r]) {
