@@ -16,7 +16,8 @@ namespace bedflow
 //  square root)
 inline vectorField faceUnitNormals(const polyMesh& mesh)
 {
-    return mesh.faceAreas()/mag(mesh.faceAreas());
+    // a degenerate face (zero area) gets a zero normal: never an exit
+    return mesh.faceAreas()/max(mag(mesh.faceAreas()), VSMALL);
 }
 
 
