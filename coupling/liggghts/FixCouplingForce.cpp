@@ -41,7 +41,7 @@ void FixCouplingForce::post_force(int)
     // LAMMPS allocates per-atom n x 3 arrays as one block (row i at 3 i):
     // one flat pass the compiler vectorises. This pass runs on every DEM
     // step; with the group test per atom it cost about 2.7 ns per atom
-    // (bench/coupling, 44k fines), as much as a fifth of the DEM's own step
+    // (bench/coupling, 44k fines), about a tenth of the DEM's own step
     double* __restrict f = atom->f[0];
     const double* __restrict fc = property_->array_atom[0];
     if (groupbit == 1)   // group all

@@ -442,7 +442,7 @@ def setup(case, mode, mesh="ogrid"):
     print(f"  beads overlap < 5 %; the bed is then frozen. Gas: {flow:.4g} m3/s (u_f {c['uf']} m/s)")
 
 
-def mesh_coupling(mesh, dx, bedSmoothing=0.008):
+def mesh_coupling(mesh, dx, bedSmoothing):
     """constant/meshCoupling, included by couplingProperties: the coupling
     settings that depend on the gas mesh. dx: the stair-stepped mesh's cell
     (the O-grid's core cell) [m]; bedSmoothing: the fixed bed's smoothing
