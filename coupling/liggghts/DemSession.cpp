@@ -116,8 +116,15 @@ void DemSession::run(long nSteps)
 
 std::vector<ParticleRecord> DemSession::localParticles() const
 {
-    LAMMPS_NS::Atom* atom = impl_->lmp->atom;
     std::vector<ParticleRecord> out;
+    localParticles(out);
+    return out;
+}
+
+void DemSession::localParticles(std::vector<ParticleRecord>& out) const
+{
+    LAMMPS_NS::Atom* atom = impl_->lmp->atom;
+    out.clear();
     impl_->lastOrder.clear();
     out.reserve(atom->nlocal);
     impl_->lastOrder.reserve(atom->nlocal);
@@ -132,7 +139,6 @@ std::vector<ParticleRecord> DemSession::localParticles() const
                        r, atom->rmass[i] / volume, static_cast<std::int64_t>(atom->tag[i])});
         impl_->lastOrder.push_back(i);
     }
-    return out;
 }
 
 void DemSession::setCouplingForces(const std::vector<std::array<double, 3>>& forces)

@@ -54,6 +54,9 @@ public:
     //- The local coupled particles of this rank (those of the group)
     std::vector<ParticleRecord> localParticles() const;
 
+    //- As above, into `particles` (its capacity is reused from step to step)
+    void localParticles(std::vector<ParticleRecord>& particles) const;
+
     //- Sets the coupling force [N] of each local particle, in the order of
     //  the last localParticles()
     void setCouplingForces(const std::vector<std::array<double, 3>>& forces);

@@ -13,6 +13,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -224,15 +225,13 @@ void Foam::bedflow::demCoupling::reportTiming() const
 }
 
 
-std::vector<double> Foam::bedflow::demCoupling::kernelRadiusOverCell
-(
-    const labelList& centres
-) const
+void Foam::bedflow::demCoupling::kernelRadiusOverCell()
 {
-    std::vector<double> radiusOverCell(received_.size(), 0.0);
+    const labelList& centres = centres_;
+    radiusOverCell_.assign(received_.size(), 0.0);
     if (voidFractionModel_ != ::bedflow::coupling::VoidFractionModel::spread)
     {
-        return radiusOverCell;
+        return;
     }
 
     const scalarField& V = mesh_.V();
@@ -280,19 +279,19 @@ std::vector<double> Foam::bedflow::demCoupling::kernelRadiusOverCell
     {
         if (dx[k] > 0)
         {
-            radiusOverCell[k] = max(received_[k].radius, L)/dx[k];
+            radiusOverCell_[k] = max(received_[k].radius, L)/dx[k];
         }
     }
-    return radiusOverCell;
 }
 
 
-Foam::labelList Foam::bedflow::demCoupling::locateCentres()
+void Foam::bedflow::demCoupling::locateCentres()
 {
     // Most steps the particles arrive in the last step's order: the tags
     // are compared in place, and a table by tag is built only on a step
     // where the order changed (a DEM re-sort, particles crossing ranks)
-    labelList centres(received_.size());
+    labelList& centres = centres_;
+    centres.setSize(label(received_.size()));
     Map<label> cellByTag;
     bool tableBuilt = false;
     forAll(centres, k)
@@ -340,15 +339,14 @@ Foam::labelList Foam::bedflow::demCoupling::locateCentres()
         lastTag_[k] = received_[k].tag;
     }
     lastCell_ = centres;
-    return centres;
 }
 
 
 void Foam::bedflow::demCoupling::receive()
 {
     const scalar L = props_.smoothingLength;
-    local_ = dem_->localParticles();
-    received_ = exchange_->toCfd(local_, L);
+    dem_->localParticles(local_);
+    exchange_->toCfd(local_, L, received_);
 
     const label nOutside = returnReduce(label(exchange_->outside().size()), sumOp<label>());
     if (nOutside)
@@ -359,8 +357,9 @@ void Foam::bedflow::demCoupling::receive()
             << " no gas and give none of their volume" << endl;
     }
 
-    const labelList centres(locateCentres());
-    const std::vector<double> radiusOverCell(kernelRadiusOverCell(centres));
+    locateCentres();
+    kernelRadiusOverCell();
+    const labelList& centres = centres_;
 
     kernelStart_.setSize(label(received_.size()) + 1);
     kernelCell_.clear();
@@ -378,7 +377,7 @@ void Foam::bedflow::demCoupling::receive()
         for
         (
             const auto& sp
-          : ::bedflow::coupling::subPoints(voidFractionModel_, radiusOverCell[k])
+          : ::bedflow::coupling::subPoints(voidFractionModel_, radiusOverCell_[k])
         )
         {
             const point pt
@@ -402,7 +401,8 @@ void Foam::bedflow::demCoupling::receive()
     // Kernel points outside the mesh (beyond a wall) give their weight to
     // the others: the weights are renormalised with their sum over all CFD
     // ranks, so that volume and drag are conserved
-    std::vector<double> partial(received_.size(), 0.0);
+    std::vector<double>& partial = kernelSums_;
+    partial.assign(received_.size(), 0.0);
     bool anyPartial = false;
     forAll(received_, k)
     {
@@ -418,8 +418,9 @@ void Foam::bedflow::demCoupling::receive()
     {
         return;
     }
-    const std::vector<double> sum =
-        exchange_->scatter(exchange_->gather(partial, 1), 1);
+    exchange_->gather(partial, 1, kernelSumsLocal_);
+    std::vector<double>& sum = partial;
+    exchange_->scatter(kernelSumsLocal_, 1, sum);
     forAll(received_, k)
     {
         for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
@@ -562,10 +563,11 @@ void Foam::bedflow::demCoupling::updateDrag
     const double tStart = now();
     // Partial kernel sums on this rank: weight (1 in all), alpha_f, nu, U
     constexpr int width = 6;
-    std::vector<double> partial(width*received_.size(), 0.0);
+    std::vector<double>& partial = kernelSums_;
+    partial.resize(width*received_.size());
     forAll(received_, k)
     {
-        double* s = &partial[width*k];
+        double s[width] = {0, 0, 0, 0, 0, 0};
         for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
         {
             const label celli = kernelCell_[j];
@@ -577,17 +579,24 @@ void Foam::bedflow::demCoupling::updateDrag
             s[4] += w*U[celli].y();
             s[5] += w*U[celli].z();
         }
+        std::copy(s, s + width, &partial[width*k]);
     }
-    const std::vector<double> total = exchange_->gather(partial, width);
+    exchange_->gather(partial, width, kernelSumsLocal_);
+    const std::vector<double>& total = kernelSumsLocal_;
 
     // On the particle's own DEM rank: the drag law with the kernel averages
     const auto& local = local_;
-    std::vector<double> Cp(local.size(), 0.0);
+    std::vector<double>& Cp = CpLocal_;
+    Cp.resize(local.size());
+    // C_p = alpha_f beta V_p; in the gradP form the particle feels the
+    // drag over alpha_f (the pressure-gradient force it then lacks)
+    const bool gradPForm = props_.gradPForm();
     for (std::size_t i = 0; i < local.size(); ++i)
     {
         const double* s = &total[width*i];
         if (s[0] <= 0)
         {
+            Cp[i] = 0;
             continue;   // outside the mesh
         }
         const vector Ubar(s[3]/s[0], s[4]/s[0], s[5]/s[0]);
@@ -598,9 +607,7 @@ void Foam::bedflow::demCoupling::updateDrag
         {
             af, mag(Ubar - Up), d, props_.rhoGas, s[2]/s[0]*props_.rhoGas
         };
-        // C_p = alpha_f beta V_p; in the gradP form the particle feels the
-        // drag over alpha_f (the pressure-gradient force it then lacks)
-        Cp[i] = (props_.gradPForm() ? 1 : af)*drag_->beta(in)
+        Cp[i] = (gradPForm ? 1 : af)*drag_->beta(in)
                *constant::mathematical::pi/6*d*d*d;
         // response time of the particle to the gas: m_p / C_p
         const scalar mp = local[i].density*constant::mathematical::pi/6*d*d*d;
@@ -609,16 +616,14 @@ void Foam::bedflow::demCoupling::updateDrag
             minResponseTime_ = min(minResponseTime_, mp/Cp[i]);
         }
     }
-    const std::vector<double> CpReceived = exchange_->scatter(Cp, 1);
+    exchange_->scatter(Cp, 1, Cp_);
 
     Kd.primitiveFieldRef() = 0;
     KdUp.primitiveFieldRef() = Zero;
-    Cp_.setSize(label(received_.size()));
     const scalarField& V = mesh_.V();
     const scalar rho = props_.rhoGas;
     forAll(received_, k)
     {
-        Cp_[k] = CpReceived[k];
         const auto& q = received_[k];
         const vector Up(q.velocity[0], q.velocity[1], q.velocity[2]);
         for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
@@ -654,9 +659,12 @@ void Foam::bedflow::demCoupling::sendForces
         gradPForm
       ? mesh_.time().lookupObject<uniformDimensionedVectorField>("g").value()
       : vector::zero;
+    const vectorField* gradpCells =
+        gradPForm ? nullptr : &tgradp().primitiveField();
     const scalarField& V = mesh_.V();
     const scalar rho = props_.rhoGas;
-    std::vector<std::array<double, 3>> forces(received_.size(), {0.0, 0.0, 0.0});
+    std::vector<std::array<double, 3>>& forces = forcesReceived_;
+    forces.resize(received_.size());
     vector dragOnParticles(Zero), sourceOnGas(Zero);
     forAll(received_, k)
     {
@@ -671,7 +679,7 @@ void Foam::bedflow::demCoupling::sendForces
             const label celli = kernelCell_[j];
             const scalar w = kernelWeight_[j];
             drag += w*Cp_[k]*(U[celli] - Up);
-            gradpForce -= w*vp*rho*(gradPForm ? g : tgradp()[celli]);
+            gradpForce -= w*vp*rho*(gradPForm ? g : (*gradpCells)[celli]);
         }
         const vector F = drag + gradpForce;
         forces[k] = {F.x(), F.y(), F.z()};
@@ -688,6 +696,7 @@ void Foam::bedflow::demCoupling::sendForces
     Info<< "demCoupling: drag on particles " << dragOnParticles
         << " N, momentum source on gas " << sourceOnGas << " N" << endl;
 
-    dem_->setCouplingForces(exchange_->toDem(forces));
+    exchange_->toDem(forces, forcesLocal_);
+    dem_->setCouplingForces(forcesLocal_);
     couplingSeconds_ += now() - tStart;
 }

@@ -44,6 +44,7 @@ Description
 #include "Map.H"
 #include "couplingProperties.H"
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -81,7 +82,16 @@ class demCoupling
     DynamicList<scalar> kernelWeight_;
 
     //- Drag coefficient C_p [kg/s] per received particle
-    scalarField Cp_;
+    std::vector<double> Cp_;
+
+    //- Work space of the coupling step, kept from step to step so that a
+    //  step allocates nothing once the particle count has settled
+    labelList centres_;                      //!< cell of each received centre
+    std::vector<double> radiusOverCell_;     //!< kernel radius / centre cell
+    std::vector<double> kernelSums_;         //!< per received particle
+    std::vector<double> kernelSumsLocal_;    //!< summed per local particle
+    std::vector<double> CpLocal_;            //!< C_p per local particle
+    std::vector<std::array<double, 3>> forcesReceived_, forcesLocal_;
 
     //- Smallest m_p/C_p seen on this rank [s]
     scalar minResponseTime_;
@@ -102,14 +112,14 @@ class demCoupling
     //- Sf/|Sf| of every face, for the cell walk (the mesh does not move)
     const vectorField faceNormals_;
 
-    //- Per received particle: the cell holding its centre, -1 if none on
-    //  this rank, starting each walk from the particle's last cell
-    labelList locateCentres();
+    //- centres_: per received particle, the cell holding its centre, -1
+    //  if none on this rank, starting each walk from the particle's last cell
+    void locateCentres();
 
-    //- Per received particle: kernel radius over the size of the cell
-    //  holding its centre (collective), for the spread model's lattice;
-    //  0 for the other models
-    std::vector<double> kernelRadiusOverCell(const labelList& centres) const;
+    //- radiusOverCell_: per received particle, kernel radius over the size
+    //  of the cell holding its centre (collective), for the spread model's
+    //  lattice; 0 for the other models
+    void kernelRadiusOverCell();
 
 public:
 

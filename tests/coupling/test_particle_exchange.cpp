@@ -133,6 +133,65 @@ TEST(ParticleExchange, WrongForceCountIsAnError)
     EXPECT_THROW(ex.toDem(forces), std::invalid_argument);
 }
 
+TEST(ParticleExchange, ReusedBuffersFollowTheParticleCountAndTagsStayExact)
+{
+    // The coupling calls the filling forms every CFD step with the same
+    // vectors: a step with fewer particles must not leave the last step's
+    // records behind, and tags (sent as raw bytes) must survive above 2^53,
+    // where a double would round them
+    Mpi mpi;
+    ParticleExchange ex(MPI_COMM_WORLD, slab(mpi.rank, mpi.size));
+    std::vector<ParticleRecord> received;
+    std::vector<double> perLocal, perReceived;
+    std::vector<std::array<double, 3>> back;
+    for (int n : {20, 7, 20}) {
+        auto local = demParticles(mpi.rank, mpi.size);
+        local.resize(n);
+        const std::int64_t big = (std::int64_t{1} << 53) + 1;
+        for (auto& q : local) q.tag += big;
+        ex.toCfd(local, 0.0, received);
+        ASSERT_EQ(received.size(), ex.nReceived());
+        int expected = 0;
+        for (int r = 0; r < mpi.size; ++r) {
+            auto theirs = demParticles(r, mpi.size);
+            theirs.resize(n);
+            for (const auto& q : theirs) {
+                expected += slab(mpi.rank, mpi.size).touches(q.position, q.radius) ? 1 : 0;
+            }
+        }
+        EXPECT_EQ(static_cast<int>(received.size()), expected) << n << " particles per rank";
+        for (const auto& q : received) {
+            EXPECT_GE(q.tag, big);
+            EXPECT_LT((q.tag - big) % 1000, n);
+            EXPECT_DOUBLE_EQ(q.velocity[0], 0.1 * ((q.tag - big) % 1000));
+        }
+        // scatter then gather: each particle gets back its value times the
+        // number of CFD ranks holding a copy
+        perLocal.clear();
+        for (const auto& q : local) perLocal.push_back(static_cast<double>(q.tag - big));
+        ex.scatter(perLocal, 1, perReceived);
+        ASSERT_EQ(perReceived.size(), received.size());
+        for (std::size_t k = 0; k < received.size(); ++k) {
+            EXPECT_EQ(perReceived[k], static_cast<double>(received[k].tag - big));
+        }
+        std::vector<double> summed;
+        ex.gather(perReceived, 1, summed);
+        std::vector<std::array<double, 3>> forces(received.size(), {1.0, 2.0, 3.0});
+        ex.toDem(forces, back);
+        ASSERT_EQ(summed.size(), local.size());
+        ASSERT_EQ(back.size(), local.size());
+        for (std::size_t i = 0; i < local.size(); ++i) {
+            int copies = 0;
+            for (int r = 0; r < mpi.size; ++r) {
+                copies += slab(r, mpi.size).touches(local[i].position, local[i].radius) ? 1 : 0;
+            }
+            EXPECT_EQ(summed[i], copies * perLocal[i]);
+            EXPECT_EQ(back[i][0], copies * 1.0);
+            EXPECT_EQ(back[i][2], copies * 3.0);
+        }
+    }
+}
+
 int main(int argc, char** argv)
 {
     MPI_Init(&argc, &argv);

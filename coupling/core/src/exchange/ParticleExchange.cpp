@@ -3,27 +3,30 @@
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 namespace bedflow::coupling {
 
 namespace {
 
-constexpr int doublesPerRecord = 9;  // position, velocity, radius, density, tag
+// Records travel as raw bytes (one MPI datatype of sizeof(ParticleRecord)):
+// no packing, and the tag arrives exact whatever its size
+static_assert(std::is_trivially_copyable_v<ParticleRecord>,
+              "ParticleRecord is sent as bytes");
 
-std::vector<int> displacements(const std::vector<int>& counts)
+//- counts x width and their displacements, into scratch vectors
+void scaledWithDisplacements(const std::vector<int>& counts, int width,
+                             std::vector<int>& scaledCounts, std::vector<int>& displ)
 {
-    std::vector<int> d(counts.size(), 0);
-    for (std::size_t i = 1; i < counts.size(); ++i) {
-        d[i] = d[i - 1] + counts[i - 1];
+    scaledCounts.resize(counts.size());
+    displ.resize(counts.size());
+    int offset = 0;
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        scaledCounts[i] = counts[i] * width;
+        displ[i] = offset;
+        offset += scaledCounts[i];
     }
-    return d;
-}
-
-std::vector<int> scaled(const std::vector<int>& v, int k)
-{
-    std::vector<int> out(v);
-    for (int& x : out) x *= k;
-    return out;
 }
 
 }  // namespace
@@ -55,19 +58,45 @@ ParticleExchange::ParticleExchange(MPI_Comm comm, const Box& localCfdBox)
     }
     sendCounts_.assign(nRanks_, 0);
     recvCounts_.assign(nRanks_, 0);
+    MPI_Type_contiguous(static_cast<int>(sizeof(ParticleRecord)), MPI_BYTE, &recordType_);
+    MPI_Type_commit(&recordType_);
+}
+
+ParticleExchange::~ParticleExchange()
+{
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized && recordType_ != MPI_DATATYPE_NULL) {
+        MPI_Type_free(&recordType_);
+    }
 }
 
 std::vector<ParticleRecord> ParticleExchange::toCfd(
     const std::vector<ParticleRecord>& local, double minReach)
 {
+    std::vector<ParticleRecord> received;
+    toCfd(local, minReach, received);
+    return received;
+}
+
+void ParticleExchange::toCfd(const std::vector<ParticleRecord>& local, double minReach,
+                             std::vector<ParticleRecord>& received)
+{
     nLocal_ = local.size();
     outside_.clear();
-    std::vector<std::vector<std::size_t>> routes(nRanks_);
+    std::fill(sendCounts_.begin(), sendCounts_.end(), 0);
+
+    // Routes (rank, particle), in particle order
+    routeRank_.clear();
+    routeParticle_.clear();
     for (std::size_t p = 0; p < local.size(); ++p) {
+        const double reach = std::max(local[p].radius, minReach);
         bool any = false;
         for (int r = 0; r < nRanks_; ++r) {
-            if (boxes_[r].touches(local[p].position, std::max(local[p].radius, minReach))) {
-                routes[r].push_back(p);
+            if (boxes_[r].touches(local[p].position, reach)) {
+                routeRank_.push_back(r);
+                routeParticle_.push_back(p);
+                ++sendCounts_[r];
                 any = true;
             }
         }
@@ -76,72 +105,89 @@ std::vector<ParticleRecord> ParticleExchange::toCfd(
         }
     }
 
-    std::size_t nRouted = 0;
-    for (const auto& route : routes) nRouted += route.size();
-    sendIndex_.clear();
-    sendIndex_.reserve(nRouted);
-    std::vector<double> sendBuf;
-    sendBuf.reserve(nRouted * doublesPerRecord);
-    for (int r = 0; r < nRanks_; ++r) {
-        sendCounts_[r] = static_cast<int>(routes[r].size());
-        for (std::size_t p : routes[r]) {
-            const ParticleRecord& q = local[p];
-            sendIndex_.push_back(p);
-            sendBuf.insert(sendBuf.end(), q.position.begin(), q.position.end());
-            sendBuf.insert(sendBuf.end(), q.velocity.begin(), q.velocity.end());
-            sendBuf.push_back(q.radius);
-            sendBuf.push_back(q.density);
-            sendBuf.push_back(static_cast<double>(q.tag));  // exact below 2^53
+    // Sorted by rank, stable in particle order (a counting sort)
+    const std::size_t nRouted = routeRank_.size();
+    scaledWithDisplacements(sendCounts_, 1, sc_, sd_);
+    sendIndex_.resize(nRouted);
+    for (std::size_t k = 0; k < nRouted; ++k) {
+        sendIndex_[sd_[routeRank_[k]]++] = routeParticle_[k];
+    }
+    // Most often (one rank, or particles each in one box and already in
+    // rank order) the routes are the particles in order: no copy needed
+    identityRoutes_ = nRouted == nLocal_;
+    for (std::size_t k = 0; identityRoutes_ && k < nRouted; ++k) {
+        identityRoutes_ = sendIndex_[k] == k;
+    }
+    const ParticleRecord* send = local.data();
+    if (!identityRoutes_) {
+        sendRecords_.resize(nRouted);
+        for (std::size_t k = 0; k < nRouted; ++k) {
+            sendRecords_[k] = local[sendIndex_[k]];
         }
+        send = sendRecords_.data();
     }
 
     MPI_Alltoall(sendCounts_.data(), 1, MPI_INT, recvCounts_.data(), 1, MPI_INT, comm_);
-    const int nRecv = std::accumulate(recvCounts_.begin(), recvCounts_.end(), 0);
-    std::vector<double> recvBuf(static_cast<std::size_t>(nRecv) * doublesPerRecord);
-    const auto sc = scaled(sendCounts_, doublesPerRecord);
-    const auto rc = scaled(recvCounts_, doublesPerRecord);
-    const auto sd = displacements(sc), rd = displacements(rc);
-    MPI_Alltoallv(sendBuf.data(), sc.data(), sd.data(), MPI_DOUBLE,
-                  recvBuf.data(), rc.data(), rd.data(), MPI_DOUBLE, comm_);
-
-    std::vector<ParticleRecord> out(nRecv);
-    for (int k = 0; k < nRecv; ++k) {
-        const double* b = &recvBuf[static_cast<std::size_t>(k) * doublesPerRecord];
-        out[k].position = {b[0], b[1], b[2]};
-        out[k].velocity = {b[3], b[4], b[5]};
-        out[k].radius = b[6];
-        out[k].density = b[7];
-        out[k].tag = static_cast<std::int64_t>(b[8]);
-    }
-    return out;
+    nRecv_ = static_cast<std::size_t>(
+        std::accumulate(recvCounts_.begin(), recvCounts_.end(), 0));
+    received.resize(nRecv_);
+    scaledWithDisplacements(sendCounts_, 1, sc_, sd_);
+    scaledWithDisplacements(recvCounts_, 1, rc_, rd_);
+    MPI_Alltoallv(send, sc_.data(), sd_.data(), recordType_,
+                  received.data(), rc_.data(), rd_.data(), recordType_, comm_);
 }
 
-std::vector<double> ParticleExchange::gather(
-    const std::vector<double>& perReceived, int width) const
+void ParticleExchange::exchange(const double* send, const std::vector<int>& sendCounts,
+                                double* recv, const std::vector<int>& recvCounts, int width)
 {
-    const int nRecv = std::accumulate(recvCounts_.begin(), recvCounts_.end(), 0);
-    if (width < 1 || perReceived.size() != static_cast<std::size_t>(nRecv) * width) {
+    scaledWithDisplacements(sendCounts, width, sc_, sd_);
+    scaledWithDisplacements(recvCounts, width, rc_, rd_);
+    MPI_Alltoallv(send, sc_.data(), sd_.data(), MPI_DOUBLE,
+                  recv, rc_.data(), rd_.data(), MPI_DOUBLE, comm_);
+}
+
+std::vector<double> ParticleExchange::gather(const std::vector<double>& perReceived, int width)
+{
+    std::vector<double> perLocal;
+    gather(perReceived, width, perLocal);
+    return perLocal;
+}
+
+void ParticleExchange::gather(const std::vector<double>& perReceived, int width,
+                              std::vector<double>& perLocal)
+{
+    if (width < 1 || perReceived.size() != nRecv_ * width) {
         throw std::invalid_argument(
             "ParticleExchange::gather: " + std::to_string(perReceived.size())
-            + " numbers given for " + std::to_string(nRecv) + " received particles x "
+            + " numbers given for " + std::to_string(nRecv_) + " received particles x "
             + std::to_string(width));
     }
     // Reverse routes: what we received we send back, and vice versa
-    const auto sc = scaled(recvCounts_, width), rc = scaled(sendCounts_, width);
-    const auto sd = displacements(sc), rd = displacements(rc);
-    std::vector<double> recvBuf(width * sendIndex_.size());
-    MPI_Alltoallv(perReceived.data(), sc.data(), sd.data(), MPI_DOUBLE,
-                  recvBuf.data(), rc.data(), rd.data(), MPI_DOUBLE, comm_);
-
-    std::vector<double> out(nLocal_ * width, 0.0);
-    for (std::size_t k = 0; k < sendIndex_.size(); ++k) {
-        for (int i = 0; i < width; ++i) out[sendIndex_[k] * width + i] += recvBuf[k * width + i];
+    if (identityRoutes_) {
+        // one copy per local particle, in order: nothing to sum
+        perLocal.resize(nLocal_ * width);
+        exchange(perReceived.data(), recvCounts_, perLocal.data(), sendCounts_, width);
+        return;
     }
-    return out;
+    recvBuf_.resize(width * sendIndex_.size());
+    exchange(perReceived.data(), recvCounts_, recvBuf_.data(), sendCounts_, width);
+    perLocal.assign(nLocal_ * width, 0.0);
+    for (std::size_t k = 0; k < sendIndex_.size(); ++k) {
+        double* to = &perLocal[sendIndex_[k] * width];
+        const double* from = &recvBuf_[k * width];
+        for (int i = 0; i < width; ++i) to[i] += from[i];
+    }
 }
 
-std::vector<double> ParticleExchange::scatter(
-    const std::vector<double>& perLocal, int width) const
+std::vector<double> ParticleExchange::scatter(const std::vector<double>& perLocal, int width)
+{
+    std::vector<double> perReceived;
+    scatter(perLocal, width, perReceived);
+    return perReceived;
+}
+
+void ParticleExchange::scatter(const std::vector<double>& perLocal, int width,
+                               std::vector<double>& perReceived)
 {
     if (width < 1 || perLocal.size() != nLocal_ * width) {
         throw std::invalid_argument(
@@ -149,32 +195,53 @@ std::vector<double> ParticleExchange::scatter(
             + " numbers given for " + std::to_string(nLocal_) + " local particles x "
             + std::to_string(width));
     }
-    std::vector<double> sendBuf(width * sendIndex_.size());
-    for (std::size_t k = 0; k < sendIndex_.size(); ++k) {
-        for (int i = 0; i < width; ++i) sendBuf[k * width + i] = perLocal[sendIndex_[k] * width + i];
+    const double* send = perLocal.data();
+    if (!identityRoutes_) {
+        sendBuf_.resize(width * sendIndex_.size());
+        for (std::size_t k = 0; k < sendIndex_.size(); ++k) {
+            const double* from = &perLocal[sendIndex_[k] * width];
+            double* to = &sendBuf_[k * width];
+            for (int i = 0; i < width; ++i) to[i] = from[i];
+        }
+        send = sendBuf_.data();
     }
-    const int nRecv = std::accumulate(recvCounts_.begin(), recvCounts_.end(), 0);
-    const auto sc = scaled(sendCounts_, width), rc = scaled(recvCounts_, width);
-    const auto sd = displacements(sc), rd = displacements(rc);
-    std::vector<double> out(static_cast<std::size_t>(nRecv) * width);
-    MPI_Alltoallv(sendBuf.data(), sc.data(), sd.data(), MPI_DOUBLE,
-                  out.data(), rc.data(), rd.data(), MPI_DOUBLE, comm_);
-    return out;
+    perReceived.resize(nRecv_ * width);
+    exchange(send, sendCounts_, perReceived.data(), recvCounts_, width);
 }
 
 std::vector<std::array<double, 3>> ParticleExchange::toDem(
-    const std::vector<std::array<double, 3>>& forces) const
+    const std::vector<std::array<double, 3>>& forces)
 {
-    std::vector<double> flat(3 * forces.size());
-    for (std::size_t k = 0; k < forces.size(); ++k) {
-        for (int i = 0; i < 3; ++i) flat[3 * k + i] = forces[k][i];
+    std::vector<std::array<double, 3>> perLocal;
+    toDem(forces, perLocal);
+    return perLocal;
+}
+
+void ParticleExchange::toDem(const std::vector<std::array<double, 3>>& forces,
+                             std::vector<std::array<double, 3>>& perLocal)
+{
+    // std::array<double, 3> is three contiguous doubles: the forces go as
+    // a flat n x 3 block both ways
+    static_assert(sizeof(std::array<double, 3>) == 3 * sizeof(double));
+    if (forces.size() != nRecv_) {
+        throw std::invalid_argument(
+            "ParticleExchange::toDem: " + std::to_string(forces.size())
+            + " forces given for " + std::to_string(nRecv_) + " received particles");
     }
-    const auto summed = gather(flat, 3);
-    std::vector<std::array<double, 3>> out(nLocal_);
-    for (std::size_t p = 0; p < nLocal_; ++p) {
-        out[p] = {summed[3 * p], summed[3 * p + 1], summed[3 * p + 2]};
+    const double* send = forces.empty() ? nullptr : forces[0].data();
+    perLocal.resize(nLocal_);
+    double* out = perLocal.empty() ? nullptr : perLocal[0].data();
+    if (identityRoutes_) {
+        exchange(send, recvCounts_, out, sendCounts_, 3);
+        return;
     }
-    return out;
+    recvBuf_.resize(3 * sendIndex_.size());
+    exchange(send, recvCounts_, recvBuf_.data(), sendCounts_, 3);
+    std::fill(perLocal.begin(), perLocal.end(), std::array<double, 3>{0.0, 0.0, 0.0});
+    for (std::size_t k = 0; k < sendIndex_.size(); ++k) {
+        auto& f = perLocal[sendIndex_[k]];
+        for (int i = 0; i < 3; ++i) f[i] += recvBuf_[3 * k + i];
+    }
 }
 
 }  // namespace bedflow::coupling
