@@ -148,9 +148,22 @@ void DemSession::setCouplingForces(const std::vector<std::array<double, 3>>& for
             + std::to_string(forces.size()) + " forces for "
             + std::to_string(impl_->lastOrder.size()) + " particles");
     }
+    // The next DEM step's first half-kick uses atom->f as the last step
+    // left it, which holds the previous coupling force. The new force goes
+    // into it as well: each CFD interval's DEM steps then integrate one
+    // force, and the particles receive exactly that force times the
+    // interval. A resumed run gets the same: its set-up computes atom->f
+    // with the force restored from the restart file (without this, the
+    // first half-kick after a write time differed, 1e-7 of the fines'
+    // kinetic energy in the packed-bed restart test)
     double** fc = impl_->fix->force();
+    double** f = impl_->lmp->atom->f;
     for (std::size_t k = 0; k < forces.size(); ++k) {
-        for (int c = 0; c < 3; ++c) fc[impl_->lastOrder[k]][c] = forces[k][c];
+        const int i = impl_->lastOrder[k];
+        for (int c = 0; c < 3; ++c) {
+            f[i][c] += forces[k][c] - fc[i][c];
+            fc[i][c] = forces[k][c];
+        }
     }
 }
 

@@ -58,7 +58,9 @@ public:
     void localParticles(std::vector<ParticleRecord>& particles) const;
 
     //- Sets the coupling force [N] of each local particle, in the order of
-    //  the last localParticles()
+    //  the last localParticles(), for the next run's steps, including the
+    //  first step's half-kick (which reuses the last step's forces): each
+    //  interval integrates one force, resumed from a restart or not
     void setCouplingForces(const std::vector<std::array<double, 3>>& forces);
 
     //- Sets the DEM's simulation time [s] (after a restart: LIGGGHTS 3.8's

@@ -9,15 +9,15 @@
 #   - fines.csv: the rows of both runs at the same times are equal (whole
 #     particles: injected, in the bed, escaped, present), and the resumed
 #     file has no row twice
-#   - holdUp.csv agrees within 1e-8 and the gas velocity field at 0.004 s
-#     within the mesh's tolerance (relative to the largest value; fields in
-#     ASCII with 12 digits, the DEM restart binary): 1e-7 on the stepped
-#     mesh, 1e-5 on the O-grid: a deterministic difference of state across
-#     the restart, not found yet, whose size depends on the bed
-#     (docs/coupling.md): measured 1.4e-9 (stepped) and 1.32e-6 (O-grid)
-#     with session 6's smoke bed, 3.32e-8 and 1.43e-6 with session 7's (the
-#     pour settles to 1 cm/s); the same with 17 digits, without pruning,
-#     without atom_modify first and with neighbour checks every step
+#   - holdUp.csv and the gas velocity field at 0.004 s agree within 1e-8
+#     (U relative to its largest value; fields in ASCII with 12 digits, the
+#     DEM restart binary). Measured 1.3e-12 on the O-grid and 1.2e-12 on
+#     the stepped mesh, on 1 and 2 ranks. Until the coupling put each new
+#     force into the DEM's next half-kick (DemSession::setCouplingForces),
+#     the first DEM step after a write time integrated the previous
+#     interval's force in the uninterrupted run and the new one in the
+#     resumed run (whose set-up recomputes the forces): 1.4e-6 on the
+#     O-grid, 3.3e-8 stepped, and this test had to allow 1e-5
 #   [BEDFLOW_MESH=stepped] packedbed_restart.sh <scratch folder> [Allrun args, e.g. -np 2]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -41,8 +41,7 @@ cp "$work/whole"/bed.smoke.dump "$work/whole"/bed.smoke.stamp "$work/split/"   #
     fi
     grep -q "is in smoke mode, not quick" log.wrongMode || { echo "FAIL: unclear refusal:"; cat log.wrongMode; exit 1; }
 )
-tolU=1e-5
-[ "${BEDFLOW_MESH:-ogrid}" = stepped ] && tolU=1e-7
+tolU=1e-8
 /usr/bin/python3 - "$work" "$tolU" <<'PY'
 import csv, pathlib, re, sys
 work = pathlib.Path(sys.argv[1])
