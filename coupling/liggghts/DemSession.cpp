@@ -57,6 +57,7 @@ struct DemSession::Impl {
     bedflow::FixCouplingForce* fix = nullptr;
     std::vector<int> lastOrder;  //!< local indices of the last localParticles()
     int groupbit = 1;            //!< the coupled group
+    bool setupNext = false;      //!< the next run needs LIGGGHTS' set-up
 };
 
 DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
@@ -111,7 +112,18 @@ double DemSession::timeStep() const
 
 void DemSession::run(long nSteps)
 {
-    impl_->lmp->input->one(("run " + std::to_string(nSteps) + " pre no post no").c_str());
+    // between coupling steps nothing changes but the coupling force (whose
+    // new value setCouplingForces also puts into the forces of the next
+    // half-kick): no set-up, unless a restart file was written since
+    const char* pre = impl_->setupNext ? " post no" : " pre no post no";
+    impl_->setupNext = false;
+    impl_->lmp->input->one(("run " + std::to_string(nSteps) + pre).c_str());
+}
+
+void DemSession::writeRestart(const std::string& file)
+{
+    impl_->lmp->input->one(("write_restart " + file).c_str());
+    impl_->setupNext = true;
 }
 
 std::vector<ParticleRecord> DemSession::localParticles() const

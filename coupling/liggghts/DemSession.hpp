@@ -67,7 +67,15 @@ public:
     //  restart files keep the step count but not the elapsed time)
     void setTime(double time);
 
-    //- Executes one LIGGGHTS command (e.g. write_restart)
+    //- Writes LIGGGHTS' restart file. write_restart re-initialises
+    //  LIGGGHTS and may move atoms between ranks (and reorder them), which
+    //  leaves the neighbour lists and the last step's forces stale: the
+    //  next run() does a full set-up (neighbour lists, forces with the
+    //  current coupling force), the very state a run resumed from the file
+    //  starts from
+    void writeRestart(const std::string& file);
+
+    //- Executes one LIGGGHTS command
     void command(const std::string& line);
 
     //- Total particle count over all ranks

@@ -198,7 +198,7 @@ void Foam::bedflow::demCoupling::write() const
                 << endl;
             return;
         }
-        dem_->command("write_restart " + file);
+        dem_->writeRestart(file);
     }
 }
 

@@ -92,6 +92,8 @@ void FixContactForce::post_force(int)
 
 void FixContactForce::measure()
 {
+    if (update->ntimestep == lastStep_) return;
+    lastStep_ = update->ntimestep;
     double local[4] = {0.0, 0.0, 0.0, 0.0}, total[4];
     for (int i = 0; i < atom->nlocal; ++i)
     {

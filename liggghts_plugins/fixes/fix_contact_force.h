@@ -40,6 +40,7 @@ private:
     std::string path_;
     CsvFile csv_;
     double values_[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+    long lastStep_ = -1;  //- step of the last row (a run's set-up repeats the last step)
 };
 
 }  // namespace bedflow
