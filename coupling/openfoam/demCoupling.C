@@ -563,7 +563,7 @@ void Foam::bedflow::demCoupling::updateDrag
     const double tStart = now();
     // Partial kernel sums on this rank: weight (1 in all), alpha_f, nu, U
     constexpr int width = 6;
-    std::vector<double>& partial = kernelSums_;
+    std::vector<double>& partial = dragSums_;
     partial.resize(width*received_.size());
     forAll(received_, k)
     {

@@ -90,6 +90,7 @@ class demCoupling
     std::vector<double> radiusOverCell_;     //!< kernel radius / centre cell
     std::vector<double> kernelSums_;         //!< per received particle
     std::vector<double> kernelSumsLocal_;    //!< summed per local particle
+    std::vector<double> dragSums_;           //!< updateDrag's, 6 per particle
     std::vector<double> CpLocal_;            //!< C_p per local particle
     std::vector<std::array<double, 3>> forcesReceived_, forcesLocal_;
 
