@@ -59,7 +59,8 @@ public:
     std::vector<ParticleRecord> toCfd(const std::vector<ParticleRecord>& local,
                                       double minReach = 0.0);
 
-    //- As above, into `received` (its capacity is reused from step to step)
+    //- As above, into `received` (its capacity is reused from step to
+    //  step; it must not be `local` itself)
     void toCfd(const std::vector<ParticleRecord>& local, double minReach,
                std::vector<ParticleRecord>& received);
 
