@@ -11,8 +11,8 @@
 #     file has no row twice
 #   - holdUp.csv and the gas velocity field at 0.004 s agree within 1e-8
 #     (U relative to its largest value; fields in ASCII with 12 digits, the
-#     DEM restart binary). Measured 1.3e-12 on the O-grid and 1.2e-12 on
-#     the stepped mesh, on 1 and 2 ranks. Until the coupling put each new
+#     DEM restart binary). Measured 1.3e-12 on the O-grid (1 and 2 ranks)
+#     and 1.2e-12 on the stepped mesh (1 rank). Until the coupling put each new
 #     force into the DEM's next half-kick (DemSession::setCouplingForces),
 #     the first DEM step after a write time integrated the previous
 #     interval's force in the uninterrupted run and the new one in the
