@@ -126,13 +126,6 @@ void DemSession::writeRestart(const std::string& file)
     impl_->setupNext = true;
 }
 
-std::vector<ParticleRecord> DemSession::localParticles() const
-{
-    std::vector<ParticleRecord> out;
-    localParticles(out);
-    return out;
-}
-
 void DemSession::localParticles(std::vector<ParticleRecord>& out) const
 {
     LAMMPS_NS::Atom* atom = impl_->lmp->atom;

@@ -51,10 +51,8 @@ public:
     //  coupling forces on every step)
     void run(long nSteps);
 
-    //- The local coupled particles of this rank (those of the group)
-    std::vector<ParticleRecord> localParticles() const;
-
-    //- As above, into `particles` (its capacity is reused from step to step)
+    //- The local coupled particles of this rank (those of the group), into
+    //  `particles` (its capacity is reused from step to step)
     void localParticles(std::vector<ParticleRecord>& particles) const;
 
     //- Sets the coupling force [N] of each local particle, in the order of

@@ -162,18 +162,23 @@ void ParticleExchange::gather(const std::vector<double>& perReceived, int width,
             + " numbers given for " + std::to_string(nRecv_) + " received particles x "
             + std::to_string(width));
     }
+    perLocal.resize(nLocal_ * width);
+    sumBack(perReceived.data(), width, perLocal.data());
+}
+
+void ParticleExchange::sumBack(const double* perReceived, int width, double* perLocal)
+{
     // Reverse routes: what we received we send back, and vice versa
     if (identityRoutes_) {
         // one copy per local particle, in order: nothing to sum
-        perLocal.resize(nLocal_ * width);
-        exchange(perReceived.data(), recvCounts_, perLocal.data(), sendCounts_, width);
+        exchange(perReceived, recvCounts_, perLocal, sendCounts_, width);
         return;
     }
     recvBuf_.resize(width * sendIndex_.size());
-    exchange(perReceived.data(), recvCounts_, recvBuf_.data(), sendCounts_, width);
-    perLocal.assign(nLocal_ * width, 0.0);
+    exchange(perReceived, recvCounts_, recvBuf_.data(), sendCounts_, width);
+    std::fill(perLocal, perLocal + nLocal_ * width, 0.0);
     for (std::size_t k = 0; k < sendIndex_.size(); ++k) {
-        double* to = &perLocal[sendIndex_[k] * width];
+        double* to = perLocal + sendIndex_[k] * width;
         const double* from = &recvBuf_[k * width];
         for (int i = 0; i < width; ++i) to[i] += from[i];
     }
@@ -228,20 +233,9 @@ void ParticleExchange::toDem(const std::vector<std::array<double, 3>>& forces,
             "ParticleExchange::toDem: " + std::to_string(forces.size())
             + " forces given for " + std::to_string(nRecv_) + " received particles");
     }
-    const double* send = forces.empty() ? nullptr : forces[0].data();
     perLocal.resize(nLocal_);
-    double* out = perLocal.empty() ? nullptr : perLocal[0].data();
-    if (identityRoutes_) {
-        exchange(send, recvCounts_, out, sendCounts_, 3);
-        return;
-    }
-    recvBuf_.resize(3 * sendIndex_.size());
-    exchange(send, recvCounts_, recvBuf_.data(), sendCounts_, 3);
-    std::fill(perLocal.begin(), perLocal.end(), std::array<double, 3>{0.0, 0.0, 0.0});
-    for (std::size_t k = 0; k < sendIndex_.size(); ++k) {
-        auto& f = perLocal[sendIndex_[k]];
-        for (int i = 0; i < 3; ++i) f[i] += recvBuf_[3 * k + i];
-    }
+    sumBack(forces.empty() ? nullptr : forces[0].data(), 3,
+            perLocal.empty() ? nullptr : perLocal[0].data());
 }
 
 }  // namespace bedflow::coupling

@@ -123,6 +123,11 @@ private:
     //- Alltoallv of width doubles per record along (send, recv) counts
     void exchange(const double* send, const std::vector<int>& sendCounts,
                   double* recv, const std::vector<int>& recvCounts, int width);
+
+    //- The reverse routes of the last toCfd: width doubles per received
+    //  record back to their DEM ranks, summed into nLocal_ x width
+    //  perLocal (gather and toDem)
+    void sumBack(const double* perReceived, int width, double* perLocal);
 };
 
 }  // namespace bedflow::coupling
