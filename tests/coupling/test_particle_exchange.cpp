@@ -8,6 +8,8 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 using namespace bedflow::coupling;
 
@@ -131,6 +133,28 @@ TEST(ParticleExchange, WrongForceCountIsAnError)
     const auto received = ex.toCfd(demParticles(mpi.rank, mpi.size));
     std::vector<std::array<double, 3>> forces(received.size() + 1);
     EXPECT_THROW(ex.toDem(forces), std::invalid_argument);
+}
+
+TEST(ParticleExchange, CountsBeyondMpiIntAreAnErrorNotAWrapRound)
+{
+    // MPI counts are int: 3.6e8 copies x 6 numbers would wrap to a
+    // negative count. The limit is 2^31 - 1 numbers on one rank, in total
+    const int big = std::numeric_limits<int>::max() / 6;   // 357,913,941
+    std::vector<int> counts{big, 0}, scaled, displ;
+    scaledCountsAndDisplacements(counts, 6, scaled, displ);   // at the limit: fine
+    EXPECT_EQ(scaled[0], 6 * big);
+    EXPECT_EQ(displ[1], 6 * big);
+    counts = {big + 1, 0};
+    EXPECT_THROW(scaledCountsAndDisplacements(counts, 6, scaled, displ), std::overflow_error);
+    // each count fits, their sum does not
+    counts = {big, big};
+    try {
+        scaledCountsAndDisplacements(counts, 6, scaled, displ);
+        ADD_FAILURE() << "no error for a total of 2 x 6 x " << big;
+    } catch (const std::overflow_error& e) {
+        EXPECT_NE(std::string(e.what()).find("rank 1"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("more ranks"), std::string::npos) << e.what();
+    }
 }
 
 TEST(ParticleExchange, ReusedBuffersFollowTheParticleCountAndTagsStayExact)

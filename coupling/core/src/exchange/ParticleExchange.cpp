@@ -1,6 +1,7 @@
 #include "bedflow/coupling/exchange/ParticleExchange.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -15,21 +16,34 @@ namespace {
 static_assert(std::is_trivially_copyable_v<ParticleRecord>,
               "ParticleRecord is sent as bytes");
 
-//- counts x width and their displacements, into scratch vectors
-void scaledWithDisplacements(const std::vector<int>& counts, int width,
-                             std::vector<int>& scaledCounts, std::vector<int>& displ)
+}  // namespace
+
+void scaledCountsAndDisplacements(const std::vector<int>& counts, int width,
+                                  std::vector<int>& scaledCounts, std::vector<int>& displ)
 {
+    // MPI counts and displacements are int: on one rank, copies x width
+    // (and their running sum) must stay below 2^31, about 3.6e8 particle
+    // copies for the widest exchange (6 numbers). Past that, stop with the
+    // numbers instead of wrapping round into a wrong exchange
+    constexpr long long limit = std::numeric_limits<int>::max();
     scaledCounts.resize(counts.size());
     displ.resize(counts.size());
-    int offset = 0;
+    long long offset = 0;
     for (std::size_t i = 0; i < counts.size(); ++i) {
-        scaledCounts[i] = counts[i] * width;
-        displ[i] = offset;
-        offset += scaledCounts[i];
+        const long long scaled = static_cast<long long>(counts[i]) * width;
+        if (scaled > limit || offset + scaled > limit) {
+            throw std::overflow_error(
+                "ParticleExchange: " + std::to_string(offset + scaled)
+                + " numbers to exchange on one rank (" + std::to_string(counts[i])
+                + " particle copies with rank " + std::to_string(i) + " x "
+                + std::to_string(width) + ") exceed MPI's int count limit "
+                + std::to_string(limit) + "; run on more ranks");
+        }
+        scaledCounts[i] = static_cast<int>(scaled);
+        displ[i] = static_cast<int>(offset);
+        offset += scaled;
     }
 }
-
-}  // namespace
 
 bool Box::touches(const std::array<double, 3>& x, double reach) const
 {
@@ -107,7 +121,7 @@ void ParticleExchange::toCfd(const std::vector<ParticleRecord>& local, double mi
 
     // Sorted by rank, stable in particle order (a counting sort)
     const std::size_t nRouted = routeRank_.size();
-    scaledWithDisplacements(sendCounts_, 1, sc_, sd_);
+    scaledCountsAndDisplacements(sendCounts_, 1, sc_, sd_);
     sendIndex_.resize(nRouted);
     for (std::size_t k = 0; k < nRouted; ++k) {
         sendIndex_[sd_[routeRank_[k]]++] = routeParticle_[k];
@@ -129,10 +143,10 @@ void ParticleExchange::toCfd(const std::vector<ParticleRecord>& local, double mi
 
     MPI_Alltoall(sendCounts_.data(), 1, MPI_INT, recvCounts_.data(), 1, MPI_INT, comm_);
     nRecv_ = static_cast<std::size_t>(
-        std::accumulate(recvCounts_.begin(), recvCounts_.end(), 0));
+        std::accumulate(recvCounts_.begin(), recvCounts_.end(), std::size_t{0}));
     received.resize(nRecv_);
-    scaledWithDisplacements(sendCounts_, 1, sc_, sd_);
-    scaledWithDisplacements(recvCounts_, 1, rc_, rd_);
+    scaledCountsAndDisplacements(sendCounts_, 1, sc_, sd_);
+    scaledCountsAndDisplacements(recvCounts_, 1, rc_, rd_);
     MPI_Alltoallv(send, sc_.data(), sd_.data(), recordType_,
                   received.data(), rc_.data(), rd_.data(), recordType_, comm_);
 }
@@ -140,8 +154,8 @@ void ParticleExchange::toCfd(const std::vector<ParticleRecord>& local, double mi
 void ParticleExchange::exchange(const double* send, const std::vector<int>& sendCounts,
                                 double* recv, const std::vector<int>& recvCounts, int width)
 {
-    scaledWithDisplacements(sendCounts, width, sc_, sd_);
-    scaledWithDisplacements(recvCounts, width, rc_, rd_);
+    scaledCountsAndDisplacements(sendCounts, width, sc_, sd_);
+    scaledCountsAndDisplacements(recvCounts, width, rc_, rd_);
     MPI_Alltoallv(send, sc_.data(), sd_.data(), MPI_DOUBLE,
                   recv, rc_.data(), rd_.data(), MPI_DOUBLE, comm_);
 }

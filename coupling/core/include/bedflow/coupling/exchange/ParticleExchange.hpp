@@ -44,6 +44,13 @@ struct ParticleRecord {
     std::int64_t tag;                //!< LIGGGHTS atom id
 };
 
+//- MPI counts and displacements of width numbers per particle copy
+//  (counts[r] copies with rank r). MPI takes them as int: throws
+//  std::overflow_error, naming the numbers, when a count or the total
+//  exceeds 2^31 - 1 (about 3.6e8 copies on one rank at width 6)
+void scaledCountsAndDisplacements(const std::vector<int>& counts, int width,
+                                  std::vector<int>& scaledCounts, std::vector<int>& displ);
+
 class ParticleExchange {
 public:
     //- Collective over comm: every rank gives its CFD subdomain's box
