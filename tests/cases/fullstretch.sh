@@ -29,7 +29,6 @@ if len(steps) < 3:
 # node of one's own they agree; on a shared machine the wall time is longer
 t0, c0, w0 = map(float, steps[0]); t1, c1, w1 = map(float, steps[-1])
 rate = (c1 - c0) / (t1 - t0)            # CPU s per simulated s
-wallRate = (w1 - w0) / (t1 - t0)
 beads = sum(1 for _ in open(dst / "constant" / "bed.csv")) - 1
 print(f"{case} full, {np} rank(s): {t1 - t0:g} s simulated in {c1 - c0:.1f} s of CPU time "
       f"({w1 - w0:.0f} s of wall time): {rate:.0f} CPU s per simulated s; the study's 30 s: "
