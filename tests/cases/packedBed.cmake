@@ -54,11 +54,25 @@ set_tests_properties(case.packedBed.blockageDetector PROPERTIES LABELS "case" TI
 
 # Opt-in (label full, ./Alltest --with-full): a 0.01 s stretch of each case
 # at the study's full scale, which pours the whole bed first; reports the
-# throughput docs/cluster.md extrapolates (tests/cases/fullstretch.sh)
+# throughput docs/cluster.md extrapolates (tests/cases/fullstretch.sh).
+# Case 1 (about 270,000 beads) on 2 ranks, the others on 1. Cases 4 and 5
+# have case 2's bed (the same beads, walls and pour: only the gas differs),
+# so they take case 2's poured bed (BEDFLOW_REUSE_BED; its stamp still
+# decides, and a bed poured with other inputs is poured again)
 foreach(c case1 case2 case3 case4 case5)
+    set(args "")
+    if(c STREQUAL "case1")
+        set(args -np 2)
+    endif()
     add_test(NAME case.packedBed.${c}.fullStretch
-             COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/fullstretch.sh ${c} ${CASE_WORK}/packedBed/${c}-full 0.01)
+             COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/fullstretch.sh ${c} ${CASE_WORK}/packedBed/${c}-full 0.01 ${args})
     set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES LABELS "full" TIMEOUT 36000)
+    if(c STREQUAL "case2")
+        set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES FIXTURES_SETUP fullBedB)
+    elseif(c STREQUAL "case4" OR c STREQUAL "case5")
+        set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES FIXTURES_REQUIRED fullBedB
+                             ENVIRONMENT "BEDFLOW_REUSE_BED=${CASE_WORK}/packedBed/case2-full")
+    endif()
 endforeach()
 
 # Cases 1, 2 and 3 in quick mode (CI, label case), each checked by its

@@ -2,6 +2,10 @@
 # Runs a tutorial in a scratch copy (the source tree stays clean):
 #   tutorial.sh <tutorial folder, relative to the repo> <scratch folder> [Allrun args]
 # The tutorial's Allrun does its own checks and exits non-zero when they fail.
+# BEDFLOW_REUSE_BED=<folder>: the poured beds of another copy of a case with
+# the same bed (bed.<mode>.dump and bed.<mode>.stamp; packed-bed cases 2, 4
+# and 5 share theirs) are put into this one; the stamp still decides whether
+# the Allrun reuses them.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 export BEDFLOW_DIR="$(cd "$here/../.." && pwd)"
@@ -10,4 +14,18 @@ src="$BEDFLOW_DIR/$1"; dst="$2"; shift 2
 rm -rf "$dst"; mkdir -p "$(dirname "$dst")"
 cp -r "$src" "$dst"
 "$dst/Allclean" > /dev/null
+if [ -n "${BEDFLOW_REUSE_BED:-}" ]; then
+    beds=("$BEDFLOW_REUSE_BED"/bed.*.dump)
+    if [ -f "${beds[0]}" ]; then
+        for b in "${beds[@]}"; do
+            s="${b%.dump}.stamp"
+            if [ -f "$s" ]; then
+                cp "$b" "$s" "$dst/"
+                echo "tutorial.sh: offering the poured bed $b to $dst"
+            fi
+        done
+    else
+        echo "tutorial.sh: BEDFLOW_REUSE_BED=$BEDFLOW_REUSE_BED holds no poured bed (bed.*.dump): the case pours its own"
+    fi
+fi
 "$dst/Allrun" "$@"
