@@ -21,6 +21,13 @@ add_test(NAME case.packedBed.case2.steppedSmoke
                  bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh case2 ${CASE_WORK}/packedBed/case2-stepped-smoke)
 set_tests_properties(case.packedBed.case2.steppedSmoke PROPERTIES LABELS "case" TIMEOUT 900)
 
+# The wall pressure probes lie in the wall's cell layer, for every mode and
+# both meshes, models A and B (tests/cases/wallprobes.sh: blockMesh only,
+# about 20 s)
+add_test(NAME case.packedBed.wallProbes
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/wallprobes.sh ${CASE_WORK}/packedBed/wallProbes)
+set_tests_properties(case.packedBed.wallProbes PROPERTIES LABELS "case" TIMEOUT 300)
+
 # A run stopped at a written time and resumed (./Allrun --resume) reproduces
 # the uninterrupted run (tests/cases/packedbed_restart.sh): on the O-grid on 1
 # and 2 ranks, on the stepped mesh on 1

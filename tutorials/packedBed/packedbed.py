@@ -187,12 +187,24 @@ def sphere_mass(d, rho):
 
 
 # ---- setup ---------------------------------------------------------------------
+O_CORE = 0.45       # the O-grid's core square: half side over the radius
+
+
+def wall_probe_radius(mesh, m, dx):
+    """Radius of the wall probes (on the x axis, y = 0): the centre of the
+    wall's cell layer. O-grid: on the x axis the outer block spans
+    r = O_CORE R .. R in nR cells; stepped mesh: the box's last cell column."""
+    if mesh == "ogrid":
+        return R_COL - 0.5 * (1.0 - O_CORE) * R_COL / m["nR"]
+    return R_COL - 0.75 * dx
+
+
 def block_mesh(zs, nz, m):
     """O-grid: a square core and four outer blocks per height segment."""
     verts, blocks, edges = [], [], []
     for z in zs:
         r = radius_at(z)
-        a = 0.45 * r                      # half side of the core square
+        a = O_CORE * r                    # half side of the core square
         c = r / math.sqrt(2.0)
         for sx, sy in ((1, 1), (-1, 1), (-1, -1), (1, -1)):
             verts.append((sx * a, sy * a, z))
@@ -397,7 +409,7 @@ def setup(case, mode, mesh="ogrid"):
     of = ["// Numbers of this case and mode (written by ../packedbed.py setup), read by controlDict",
           f"endTime         {m['end']};", f"deltaT          {m['cfdDt']};   // {round(m['cfdDt'] / m['demDt'])} DEM steps",
           f"writeInterval   {m['write']:.12g};", f"sampleEvery     {sample};   // CFD steps between pressure samples",
-          f"rWallProbe      {R_COL - 0.75 * dx:.6g};   // in the wall's cell layer [m]",
+          f"rWallProbe      {wall_probe_radius(mesh, m, dx):.6g};   // in the wall's cell layer [m]",
           f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")

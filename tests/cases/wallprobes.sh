@@ -1,0 +1,70 @@
+#!/bin/bash
+# The packed-bed cases' wall pressure probes (system/controlDict: wallTaps,
+# at r = rWallProbe on the x axis, from packedbed.py setup) lie in a cell of
+# the wall's layer, for each mode (smoke, quick, full) and mesh (the O-grid
+# and the stair-stepped box), models A (case 1) and B (case 2): the mesh is
+# made (blockMesh, and topoSet/subsetMesh for the stepped one) and the cell
+# nearest to each probe must own a face of the walls patch. (Session 11
+# found the full O-grid's probes one cell layer in: 4 radial cells of
+# 6.9 mm, the probe at 7.5 mm from the wall.) A few seconds per mesh.
+#   wallprobes.sh <scratch folder>
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+export BEDFLOW_DIR="$(cd "$here/../.." && pwd)"
+work="$1"
+common="$BEDFLOW_DIR/tutorials/packedBed/common"
+rm -rf "$work"; mkdir -p "$work"
+fail=0
+for mesh in ogrid stepped; do
+    for c in case1 case2; do
+        for mode in smoke quick full; do
+            d="$work/$c-$mode-$mesh"
+            cp -r "$BEDFLOW_DIR/tutorials/packedBed/$c" "$d"
+            (cd "$d" && for f in 0.orig constant system; do cp -rn "$common/$f" .; done && cp -r 0.orig 0)
+            (cd "$d" && /usr/bin/python3 "$BEDFLOW_DIR/tutorials/packedBed/packedbed.py" setup "$c" "$mode" "$mesh" > /dev/null)
+            (cd "$d" && blockMesh > log.blockMesh 2>&1) || { echo "wallprobes: blockMesh failed in $d"; exit 1; }
+            if [ "$mesh" = stepped ]; then
+                (cd "$d" && topoSet > log.topoSet 2>&1 && subsetMesh inside -patch walls -overwrite > log.subsetMesh 2>&1) \
+                    || { echo "wallprobes: topoSet/subsetMesh failed in $d"; exit 1; }
+            fi
+            (cd "$d" && postProcess -func writeCellCentres -time 0 > log.cellCentres 2>&1) \
+                || { echo "wallprobes: writeCellCentres failed in $d"; exit 1; }
+            /usr/bin/python3 - "$d" "$c $mode $mesh" <<'PY' || fail=1
+import math, pathlib, re, sys
+d, label = pathlib.Path(sys.argv[1]), sys.argv[2]
+
+def body(path):
+    t = re.sub(r"/\*.*?\*/", "", path.read_text(), flags=re.S)
+    t = re.sub(r"//[^\n]*", "", t)
+    return t[t.index("}") + 1:]          # past the FoamFile header
+
+t = body(d / "0" / "C")
+m = re.search(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\(", t)
+n = int(m.group(1))
+C = [tuple(map(float, v.split())) for v in re.findall(r"\(([^()]*)\)", t[m.end():])[:n]]
+t = body(d / "constant" / "polyMesh" / "owner")
+m = re.search(r"(\d+)\s*\(", t)
+owner = [int(x) for x in t[m.end():].split(")")[0].split()]
+b = (d / "constant" / "polyMesh" / "boundary").read_text()
+m = re.search(r"\bwalls\s*\{[^}]*?nFaces\s+(\d+);\s*startFace\s+(\d+);", b, re.S)
+nF, sF = int(m.group(1)), int(m.group(2))
+wall = set(owner[sF:sF + nF])
+par = dict(re.findall(r"^(\w+)\s+([^;]+);", (d / "system" / "runParameters").read_text(), re.M))
+r = float(par["rWallProbe"])
+taps = [float(par[f"tap{k}"]) for k in range(4)]
+bad = 0
+for z in taps:
+    i = min(range(n), key=lambda k: (C[k][0] - r) ** 2 + C[k][1] ** 2 + (C[k][2] - z) ** 2)
+    ok = i in wall
+    bad += not ok
+    if not ok:
+        print(f"wallprobes: {label}: the probe at r {r:.5g}, z {z:.5g} lies in cell {i} (centre r "
+              f"{math.hypot(C[i][0], C[i][1]):.5g}), not in the wall's layer")
+print(f"wallprobes: {label}: rWallProbe {r:.5g} m, {len(taps) - bad} of {len(taps)} probes in a wall cell"
+      f" {'ok' if not bad else 'FAIL'}")
+sys.exit(1 if bad else 0)
+PY
+        done
+    done
+done
+[ "$fail" = 0 ] && echo "wallprobes: PASS" || { echo "wallprobes: FAIL"; exit 1; }
