@@ -328,10 +328,11 @@ DROPS = {
     # moves at the fine's speed, Courant 0.2 at 1e-4 s; updraft: 12 m/s
     # through the orifice, 19 m/s at its peak: Courant 0.8 at 2e-5 s on
     # 0.5 mm cells). From F a fine bounces on sphere C for about 0.3 s
-    # before it finds the orifice: 0.5 s
+    # before it finds the orifice: 0.5 s. The full mode: more members and
+    # half the CFD steps, on the quick mode's mesh (COUPLED_MESH)
     "smoke": dict(members=0, endStill=0.01, endUp=0.004, dtStill=1e-4, dtUp=2e-5),
     "quick": dict(members=2, endStill=0.5, endUp=0.3, dtStill=1e-4, dtUp=2e-5),
-    "full": dict(members=10, endStill=0.2, endUp=0.3, dtStill=5e-5, dtUp=1e-5),
+    "full": dict(members=10, endStill=0.5, endUp=0.3, dtStill=5e-5, dtUp=1e-5),
 }
 
 
