@@ -43,7 +43,9 @@ add_test(NAME case.packedBed.restart.np2
 set_tests_properties(case.packedBed.restart.np2 PROPERTIES LABELS "case;parallel" TIMEOUT 900)
 
 # ParaView (pvpython under Xvfb) on the finished case-2 smoke run: reads
-# holdUp, checks it against fines.csv, saves a PNG; skipped (77) when
+# holdUp, checks its integral against fines.csv and its per-area integrals
+# and holdUp.csv against the particles' VTK dump, saves a PNG
+# (tests/paraview/check_holdup.py); skipped (77) when
 # ParaView is not installed (./Alltest --no-paraview)
 add_test(NAME case.paraview.packedBed
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/../paraview/paraview.sh
@@ -107,3 +109,10 @@ add_test(NAME case.packedBed.ordering
                  ${CASE_WORK}/packedBed/case1-quick ${CASE_WORK}/packedBed/case2-quick ${CASE_WORK}/packedBed/case3-quick)
 set_tests_properties(case.packedBed.ordering PROPERTIES LABELS "case" TIMEOUT 60
                      FIXTURES_REQUIRED "packedBed_case1_quick;packedBed_case2_quick;packedBed_case3_quick")
+# ParaView on the finished case-2 quick run (1202 fines spread over the
+# areas, where the smoke run's 14 sit in area 1): the same checks
+add_test(NAME case.paraview.packedBed.quick
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/../paraview/paraview.sh
+                 ${CASE_WORK}/packedBed/case2-quick ${CASE_WORK}/packedBed/case2-quick/paraview.png)
+set_tests_properties(case.paraview.packedBed.quick PROPERTIES LABELS "case;paraview" TIMEOUT 300
+                     SKIP_RETURN_CODE 77 FIXTURES_REQUIRED packedBed_case2_quick)

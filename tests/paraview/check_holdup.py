@@ -12,14 +12,25 @@ Checks (each can fail):
     (inBed + present fines times the fine's volume, from geometry.in)
     within 1e-6 relative: the coupling's kernel spreads each fine's whole
     volume over cells inside the mesh (weights beyond walls renormalised);
-  - per hold-up area, the integral of holdUp between the area's heights
-    (Clip by two planes) is reported beside holdUp.csv's value (they differ
-    by the kernel's spread over area edges, so they are not judged).
+  - per hold-up area k, against the fines' positions in the particle VTK
+    dump of the same time (each fine of diameter d, volume v):
+    the integral of holdUp over the cells between the area's heights (Clip
+    by two planes, whole cells) lies between v times the fines whose
+    kernel (radius max(d/2, smoothingLength), plus the tallest cell the
+    plane cuts) stays inside the area and v times those plus the fines
+    whose kernel reaches a plane: the coupling spreads each fine's volume
+    over the cells its kernel reaches and nowhere else;
+    holdUp.csv's fines volume in the area (spheres cut by the planes
+    counted by their part inside) lies between v times the fines whose
+    sphere is inside and v times those plus the fines cut by a plane (and
+    6-digit rounding): the CSV aggregate is the fines of the dump;
+    the field's and the CSV's values are printed side by side.
 """
 import csv
 import math
 import os
 import pathlib
+import re
 import sys
 
 from paraview import servermanager
@@ -28,7 +39,7 @@ from paraview.simple import (OpenFOAMReader, IntegrateVariables, Clip, GetActive
                              ResetCamera, GetAnimationScene)
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tutorials" / "packedBed"))
-from packedbed import dem_variables, read_env  # noqa: E402
+from packedbed import area_volume, dem_variables, read_env  # noqa: E402
 
 case = pathlib.Path(sys.argv[1]).resolve()
 png = pathlib.Path(sys.argv[2]).resolve()
@@ -81,6 +92,61 @@ env = read_env(case)
 areas = [float(z) for z in env["AREAS"].split()]
 hold = list(csv.DictReader((case / "postProcessing" / "holdUp.csv").open()))
 hrow = min(hold, key=lambda r: abs(float(r["time"]) - t))
+
+
+def fines_smoothing_length(folder):
+    """The fines' smoothingLength: top-level key of constant/couplingProperties,
+    else of constant/meshCoupling (which couplingProperties includes)."""
+    for name in ("couplingProperties", "meshCoupling"):
+        f = folder / "constant" / name
+        if not f.is_file():
+            continue
+        text = re.sub(r"//[^\n]*|/\*.*?\*/", "", f.read_text(), flags=re.S)
+        while True:                       # drop sub-dictionaries (the fixed bed's keys)
+            stripped = re.sub(r"\w+\s*\{[^{}]*\}", "", text)
+            if stripped == text:
+                break
+            text = stripped
+        m = re.search(r"^\s*smoothingLength\s+([0-9.eE+-]+)\s*;", text, re.M)
+        if m:
+            return float(m.group(1))
+    return 0.0
+
+
+def first_grid(data):
+    if data.IsA("vtkMultiBlockDataSet"):
+        for i in range(data.GetNumberOfBlocks()):
+            g = first_grid(data.GetBlock(i)) if data.GetBlock(i) is not None else None
+            if g is not None:
+                return g
+        return None
+    return data
+
+
+# per area plane: the tallest cell the plane cuts or touches (the whole cells
+# Clip keeps beyond the plane); a fine whose centre is farther from the plane
+# than its kernel radius plus that height puts nothing into those cells
+mesh = first_grid(servermanager.Fetch(reader))
+bounds = [mesh.GetCell(i).GetBounds() for i in range(mesh.GetNumberOfCells())]
+kernel = max(0.5 * g["dFine"], fines_smoothing_length(case))
+reach = [kernel + max([b[5] - b[4] for b in bounds if b[4] <= z <= b[5]] or [0.0]) for z in areas]
+vtks = sorted((case / "VTK").glob("fines_[0-9]*.vtk"), key=lambda p: int(p.stem.split("_")[-1])) \
+    if (case / "VTK").is_dir() else []
+zs = None
+if vtks:
+    from paraview.simple import LegacyVTKReader
+    pts = servermanager.Fetch(LegacyVTKReader(FileNames=[str(vtks[-1])]))
+    zs = [pts.GetPoint(i)[2] for i in range(pts.GetNumberOfPoints())]
+    print(f"particles: {vtks[-1].name}, {len(zs)} fines (fines.csv: {nIn} in the mesh); kernel radius"
+          f" {kernel * 1e3:.3g} mm; reach from each area plane (kernel + tallest cut cell) "
+          + ", ".join(f"{z:.4g}: {r * 1e3:.3g} mm" for z, r in zip(areas, reach)))
+    if len(zs) != nIn:
+        print(f"FAIL: the VTK dump {vtks[-1].name} holds {len(zs)} fines, fines.csv {nIn} at t = {t:g}")
+        ok = False
+        zs = None
+else:
+    print("FAIL: no particle VTK file VTK/fines_<step>.vtk")
+    ok = False
 for k in range(5):
     lo = Clip(Input=reader, ClipType="Plane")
     lo.ClipType.Origin = [0, 0, areas[k]]
@@ -93,8 +159,31 @@ for k in range(5):
     hi.Invert = 1
     hi.Crinkleclip = 1
     v = integral(hi, "holdUp") / 100.0
-    print(f"  area{k + 1} (z {areas[k]:.4g}-{areas[k + 1]:.4g}): holdUp field {v:.4g} m3 of fines "
-          f"({v / vFine:.1f} fines); holdUp.csv {float(hrow[f'area{k + 1}']):.4g} vol %")
+    vCsv = float(hrow[f"area{k + 1}"]) / 100.0 * area_volume(areas[k], areas[k + 1])
+    line = (f"  area{k + 1} (z {areas[k]:.4g}-{areas[k + 1]:.4g}): holdUp field {v:.6g} m3 ({v / vFine:.1f} fines),"
+            f" holdUp.csv {vCsv:.6g} m3 ({vCsv / vFine:.1f} fines; {float(hrow[f'area{k + 1}']):.4g} vol %)")
+    if zs is None:
+        print(line)
+        continue
+    r = 0.5 * g["dFine"]
+
+    def counts(rlo, rhi):
+        """fines whose sphere of radius rlo/rhi (at the lower/upper plane)
+        stays inside the area, and those that reach one of its planes."""
+        inside = sum(1 for z in zs if areas[k] + rlo <= z <= areas[k + 1] - rhi)
+        near = sum(1 for z in zs if abs(z - areas[k]) < rlo or abs(z - areas[k + 1]) < rhi)
+        return inside, near
+
+    fIn, fNear = counts(reach[k], reach[k + 1])
+    cIn, cCut = counts(r, r)
+    eps = 1e-9 * vFine
+    fieldOk = fIn * vFine - eps <= v <= (fIn + fNear) * vFine + eps
+    csvOk = cIn * vFine * (1 - 2e-5) - eps <= vCsv <= (cIn + cCut) * vFine * (1 + 2e-5) + eps
+    judged = fieldOk and csvOk
+    print(f"{line}\n      field {v / vFine:.2f} fines, allowed {fIn}-{fIn + fNear} {'ok' if fieldOk else 'FAIL'};"
+          f" csv {vCsv / vFine:.2f} fines, allowed {cIn}-{cIn + cCut} {'ok' if csvOk else 'FAIL'}"
+          f" (from the dump's positions)")
+    ok = ok and judged
 
 view = GetActiveViewOrCreate("RenderView")
 view.ViewSize = [900, 700]
@@ -105,10 +194,8 @@ sl.SliceType.Normal = [0, 1, 0]
 disp = Show(sl, view)
 ColorBy(disp, ("CELLS", "holdUp"))
 disp.SetScalarBarVisibility(view, True)
-vtk = sorted((case / "VTK").glob("fines_*.vtk"), key=lambda p: int(p.stem.split("_")[-1])) if (case / "VTK").is_dir() else []
-if vtk:
-    from paraview.simple import LegacyVTKReader
-    Show(LegacyVTKReader(FileNames=[str(vtk[-1])]), view)
+if vtks:
+    Show(LegacyVTKReader(FileNames=[str(vtks[-1])]), view)
 view.CameraPosition = [0, -0.6, 0.1]
 view.CameraFocalPoint = [0, 0, 0.05]
 view.CameraViewUp = [0, 0, 1]
