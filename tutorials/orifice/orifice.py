@@ -329,8 +329,10 @@ DROPS = {
     # through the orifice, 19 m/s at its peak: Courant 0.8 at 2e-5 s on
     # 0.5 mm cells). From F a fine bounces on sphere C for about 0.3 s
     # before it finds the orifice: 0.5 s. The full mode: more members and
-    # half the CFD steps, on the quick mode's mesh (COUPLED_MESH)
-    "smoke": dict(members=0, endStill=0.01, endUp=0.004, dtStill=1e-4, dtUp=2e-5),
+    # half the CFD steps, on the quick mode's mesh (the Allruns say why).
+    # The smoke mode drops member 0 from each position for 0.01 s (no fine
+    # passes: passage.csv has their rows with passing_time empty)
+    "smoke": dict(members=1, endStill=0.01, endUp=0.004, dtStill=1e-4, dtUp=2e-5),
     "quick": dict(members=2, endStill=0.5, endUp=0.3, dtStill=1e-4, dtUp=2e-5),
     "full": dict(members=10, endStill=0.5, endUp=0.3, dtStill=5e-5, dtUp=1e-5),
 }
@@ -654,6 +656,67 @@ def plots(case):
         sys.exit(f"orifice.py plots: unknown case '{case}'. Allowed: singlePhase, singleParticle, multiParticle")
 
 
+def check_coupled(case):
+    """The outputs of a finished singleParticle or multiParticle run: every
+    file the tutorial promises, with its header, and a row per run or per
+    written step where one is due. Exit status 1 when one is wrong."""
+    out = here / "postProcessing"
+    dirs = [r.parent for r in sorted((here / "runs").glob("*/run.info"))]
+    runs = [read_run_info(d) for d in dirs] if case == "singleParticle" else [dict(name=d.name) for d in dirs]
+    ok = True
+
+    def need(cond, msg):
+        nonlocal ok
+        print(("  ok    " if cond else "  FAIL  ") + msg)
+        ok = ok and cond
+
+    def table(name, header, rows_at_least=1, rows_exactly=None):
+        f = out / name
+        if not f.is_file():
+            need(False, f"{name} missing")
+            return []
+        with open(f, newline="") as fh:
+            r = list(csv.reader(fh))
+        need(bool(r) and r[0] == header, f"{name} header {','.join(r[0]) if r else '(empty)'}"
+             f" (expected {','.join(header)})")
+        n = len(r) - 1
+        if rows_exactly is not None:
+            need(n == rows_exactly, f"{name}: {n} rows (expected {rows_exactly})")
+        else:
+            need(n >= rows_at_least, f"{name}: {n} rows (at least {rows_at_least})")
+        return r[1:]
+
+    print(f"orifice.py check {case}: {len(runs)} runs in runs/")
+    if case == "singleParticle":
+        still = [r for r in runs if r["e"] == 0.92 and r["updraft"] == 0.0]
+        need(len(still) >= len(POSITIONS) and {r["position"] for r in still} == set(POSITIONS),
+             f"still-air drops at e 0.92 from every position A-F ({len(still)} runs)")
+        rows = table("passage.csv", ["position", "K", "member", "passing_time"], rows_exactly=len(still))
+        need(all(row[3] == "" or float(row[3]) > 0 for row in rows), "passage.csv: passing times empty or > 0")
+        table("passage_summary.csv", ["position", "K", "drops", "passed", "member0_passing_time", "mean", "std"],
+              rows_exactly=len(POSITIONS))
+        for kind in ("still", "updraft"):
+            table(f"F_{kind}.csv", ["time", "x", "y", "z", "vz", "speed", "contact_force",
+                                    "cumulative_contact_force"], rows_at_least=2)
+            table(f"F_{kind}_pressureDrop.csv", ["time", "dp"])
+        table("drops.csv", ["run", "position", "member", "e", "updraft", "end", "passing_time",
+                            "time_above_orifice", "first_contact", "peak_contact_force",
+                            "contact_impulse", "dp_end"], rows_exactly=len(runs))
+    elif case == "multiParticle":
+        for r in runs:
+            table(f"arch_{r['name']}.csv", ["time", "injected", "in_prism", "above_orifice", "passed",
+                                            "contact_force", "contacts"], rows_at_least=2)
+        table("arch.csv", ["run", "end", "injected", "in_prism", "above_orifice", "passed",
+                           "arch_formed", "arch_collapsed"], rows_exactly=len(runs))
+        need({r["name"] for r in runs} == {"still", "updraft"}, "runs still and updraft")
+    else:
+        need(False, f"unknown case {case} (allowed: singleParticle, multiParticle)")
+    for png in sorted(out.glob("*.png")) or [out / "(no png)"]:
+        need(png.is_file() and png.stat().st_size > 1000, f"plot {png.name}")
+    print(f"orifice.py check {case}: {'PASS' if ok else 'FAIL'}")
+    return ok
+
+
 if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
     if cmd == "setup" and len(sys.argv) in (3, 4) and sys.argv[2] in MODES:
@@ -670,9 +733,12 @@ if __name__ == "__main__":
         arch_results()
     elif cmd == "plots" and len(sys.argv) == 3:
         plots(sys.argv[2])
-    elif cmd == "check":
+    elif cmd == "check" and len(sys.argv) == 2:
         sys.exit(0 if check() else 1)
+    elif cmd == "check" and len(sys.argv) == 3:
+        sys.exit(0 if check_coupled(sys.argv[2]) else 1)
     else:
-        sys.exit("usage: orifice.py setup MODE [H] | results | check | drops MODE | passage"
+        sys.exit("usage: orifice.py setup MODE [H] | results | check [singleParticle|multiParticle]"
+                 " | drops MODE | passage"
                  " | arch MODE | archResults | plots CASE"
                  "   (MODE: smoke, quick, full)")
