@@ -818,8 +818,59 @@ def check():
         else:
             print(f"mass balance exact on {len(rows)} rows; last: injected {r['injected']} = inBed {r['inBed']}"
                   f" + escaped {r['escaped']} + present {r['present']}")
+    if (pp / "pressureDrop.csv").is_file() and (here / "constant" / "bed.csv").is_file():
+        bed_lift(here)
     print("check: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1
+
+
+def sphere_slab(zc, r, z0, z1):
+    """Volume of a sphere (centre height zc, radius r) between z0 and z1."""
+    a, b = max(z0, zc - r), min(z1, zc + r)
+    if b <= a:
+        return 0.0
+    u, v = a - zc, b - zc
+    return math.pi * (r * r * (v - u) - (v ** 3 - u ** 3) / 3.0)
+
+
+def bed_lift(folder):
+    """The gas's drag on each tapped section of the bed against the
+    section's buoyant weight, at the run's last pressure sample (the spec:
+    the beds are restrained; say where an unrestrained one would lift).
+    Drag: the section's cross-section-mean pressure drop times the column
+    area (the gas pushes up on the beads by the pressure drop it loses
+    over them); weight: the beads' volume between the taps (spheres cut
+    by the tap planes by their part inside) times (rho_bead - rho_gas) g.
+    Writes postProcessing/bedLift.csv (section,z0,z1,dp,drag,weight,ratio:
+    m, m, Pa, N, N, -; sections P1, P2, P3 and P2+P3) and prints it; a ratio >= 1 is flagged, never an error."""
+    env = read_env(folder)
+    c = CASES[env["CASE"]]
+    taps = [float(z) for z in env["TAPS"].split()]
+    last = list(csv.DictReader((folder / "postProcessing" / "pressureDrop.csv").open()))[-1]
+    density = {D_DIFFUSER: RHO_STEEL, D_EXTRA: RHO_STEEL, c["D"]: c["rhoD"]}
+    beads = [(float(r["z"]), float(r["d"])) for r in csv.DictReader((folder / "constant" / "bed.csv").open())]
+    area = math.pi * R_COL ** 2
+    rows = ["section,z0,z1,dp,drag,weight,ratio"]
+    report = []
+    # P2 and P3 one by one, and together: on the quick O-grid the middle
+    # tap's cross-section mean and wall probe differ by up to 20 Pa in
+    # opposite directions, their sum agrees within 1.3 % (docs/results.md)
+    for k, (a, b) in enumerate(((0, 1), (1, 2), (2, 3), (1, 3))):
+        z0, z1 = taps[a], taps[b]
+        weight = 0.0
+        for z, d in beads:
+            rho = min(density.items(), key=lambda kv: abs(kv[0] - d))[1]
+            weight += sphere_slab(z, 0.5 * d, z0, z1) * (rho - RHO_GAS) * 9.81
+        name = f"P{k + 1}" if k < 3 else "P2+P3"
+        dp = sum(float(last[f"P{j + 1}_mean"]) for j in range(a, b))
+        drag = dp * area
+        ratio = drag / weight if weight > 0 else float("inf")
+        rows.append(f"{name},{z0:.6g},{z1:.6g},{dp:.6g},{drag:.6g},{weight:.6g},{ratio:.6g}")
+        report.append(f"{name} (z {z0:.4g}-{z1:.4g}) {ratio:.2f}" + (" (would lift)" if ratio >= 1 else ""))
+    (folder / "postProcessing" / "bedLift.csv").write_text("\n".join(rows) + "\n")
+    print(f"gas drag / buoyant bed weight per section at t = {float(last['time']):g} s: " + "; ".join(report)
+          + ". The bed is held fixed (frozen in the DEM, fixed for the gas): a ratio >= 1 says an unrestrained"
+          " bed would lift there (postProcessing/bedLift.csv)")
 
 
 def row_at(path, at):
