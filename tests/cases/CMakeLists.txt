@@ -164,7 +164,8 @@ set_tests_properties(case.orifice.singlePhase.quick.np2 PROPERTIES LABELS "case;
 set_tests_properties(case.orifice.singlePhase.smoke PROPERTIES LABELS "case" TIMEOUT 300)
 
 # The coupled single fine in the orifice (tutorials/orifice/singleParticle,
-# smoke: the two drops from F for a few milliseconds), then the exact
+# smoke: member 0 from each of A-F and the two drops from F, for a few
+# milliseconds each, the outputs checked by orifice.py check), then the exact
 # momentum exchange on the updraft run, where the fine sits in a moving gas
 # with its volume spread over the 0.5-1 mm cells it overlaps
 add_test(NAME case.orifice.singleParticle.smoke

@@ -66,8 +66,9 @@ set_tests_properties(case.packedBed.blockageDetector PROPERTIES LABELS "case" TI
 # throughput docs/cluster.md extrapolates (tests/cases/fullstretch.sh).
 # Case 1 (about 270,000 beads) on 2 ranks, the others on 1. Cases 4 and 5
 # have case 2's bed (the same beads, walls and pour: only the gas differs),
-# so they take case 2's poured bed (BEDFLOW_REUSE_BED; its stamp still
-# decides, and a bed poured with other inputs is poured again)
+# so they run after case 2's stretch and take its poured bed
+# (BEDFLOW_REUSE_BED; its stamp still decides: a bed poured with other
+# inputs, or none, and they pour their own)
 foreach(c case1 case2 case3 case4 case5)
     set(args "")
     if(c STREQUAL "case1")
@@ -76,10 +77,10 @@ foreach(c case1 case2 case3 case4 case5)
     add_test(NAME case.packedBed.${c}.fullStretch
              COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/fullstretch.sh ${c} ${CASE_WORK}/packedBed/${c}-full 0.01 ${args})
     set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES LABELS "full" TIMEOUT 36000)
-    if(c STREQUAL "case2")
-        set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES FIXTURES_SETUP fullBedB)
+    if(c STREQUAL "case1")
+        set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES LABELS "full;parallel" PROCESSORS 2)
     elseif(c STREQUAL "case4" OR c STREQUAL "case5")
-        set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES FIXTURES_REQUIRED fullBedB
+        set_tests_properties(case.packedBed.${c}.fullStretch PROPERTIES DEPENDS case.packedBed.case2.fullStretch
                              ENVIRONMENT "BEDFLOW_REUSE_BED=${CASE_WORK}/packedBed/case2-full")
     endif()
 endforeach()

@@ -329,7 +329,7 @@ DROPS = {
     # through the orifice, 19 m/s at its peak: Courant 0.8 at 2e-5 s on
     # 0.5 mm cells). From F a fine bounces on sphere C for about 0.3 s
     # before it finds the orifice: 0.5 s. The full mode: more members and
-    # half the CFD steps, on the quick mode's mesh (the Allruns say why).
+    # half the CFD time step, on the quick mode's mesh (the Allruns say why).
     # The smoke mode drops member 0 from each position for 0.01 s (no fine
     # passes: passage.csv has their rows with passing_time empty)
     "smoke": dict(members=1, endStill=0.01, endUp=0.004, dtStill=1e-4, dtUp=2e-5),
@@ -711,7 +711,10 @@ def check_coupled(case):
         need({r["name"] for r in runs} == {"still", "updraft"}, "runs still and updraft")
     else:
         need(False, f"unknown case {case} (allowed: singleParticle, multiParticle)")
-    for png in sorted(out.glob("*.png")) or [out / "(no png)"]:
+    pngs = {"singleParticle": ("F_height", "F_speed", "F_contact", "F_pressureDrop"),
+            "multiParticle": ("arch_counts", "arch_contact")}.get(case, ())
+    for name in pngs:
+        png = out / f"{name}.png"
         need(png.is_file() and png.stat().st_size > 1000, f"plot {png.name}")
     print(f"orifice.py check {case}: {'PASS' if ok else 'FAIL'}")
     return ok

@@ -818,8 +818,11 @@ def check():
         else:
             print(f"mass balance exact on {len(rows)} rows; last: injected {r['injected']} = inBed {r['inBed']}"
                   f" + escaped {r['escaped']} + present {r['present']}")
-    if (pp / "pressureDrop.csv").is_file() and (here / "constant" / "bed.csv").is_file():
-        bed_lift(here)
+    if ok and (pp / "pressureDrop.csv").is_file() and (here / "constant" / "bed.csv").is_file():
+        try:                              # a report, never a reason to fail the run
+            bed_lift(here)
+        except (KeyError, ValueError, IndexError, ZeroDivisionError, OSError) as e:
+            print(f"gas drag / buoyant bed weight: not computed ({type(e).__name__}: {e})")
     print("check: " + ("PASS" if ok else "FAIL"))
     return 0 if ok else 1
 
