@@ -29,25 +29,16 @@ for mesh in ogrid stepped; do
             fi
             (cd "$d" && postProcess -func writeCellCentres -time 0 > log.cellCentres 2>&1) \
                 || { echo "wallprobes: writeCellCentres failed in $d"; exit 1; }
-            /usr/bin/python3 - "$d" "$c $mode $mesh" <<'PY' || fail=1
+            /usr/bin/python3 - "$d" "$c $mode $mesh" "$BEDFLOW_DIR/tutorials/packedBed" <<'PY' || fail=1
 import math, pathlib, re, sys
 d, label = pathlib.Path(sys.argv[1]), sys.argv[2]
+sys.path.insert(0, sys.argv[3])
+from packedbed import patch_faces, read_foam_list
 
-def body(path):
-    t = re.sub(r"/\*.*?\*/", "", path.read_text(), flags=re.S)
-    t = re.sub(r"//[^\n]*", "", t)
-    return t[t.index("}") + 1:]          # past the FoamFile header
-
-t = body(d / "0" / "C")
-m = re.search(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\(", t)
-n = int(m.group(1))
-C = [tuple(map(float, v.split())) for v in re.findall(r"\(([^()]*)\)", t[m.end():])[:n]]
-t = body(d / "constant" / "polyMesh" / "owner")
-m = re.search(r"(\d+)\s*\(", t)
-owner = [int(x) for x in t[m.end():].split(")")[0].split()]
-b = (d / "constant" / "polyMesh" / "boundary").read_text()
-m = re.search(r"\bwalls\s*\{[^}]*?nFaces\s+(\d+);\s*startFace\s+(\d+);", b, re.S)
-nF, sF = int(m.group(1)), int(m.group(2))
+C = [tuple(float(w) for w in l.strip("()").split()) for l in read_foam_list(d / "0" / "C")]
+n = len(C)
+owner = [int(l) for l in read_foam_list(d / "constant" / "polyMesh" / "owner")]
+sF, nF = patch_faces(d / "constant" / "polyMesh", "walls")
 wall = set(owner[sF:sF + nF])
 par = dict(re.findall(r"^(\w+)\s+([^;]+);", (d / "system" / "runParameters").read_text(), re.M))
 r = float(par["rWallProbe"])

@@ -133,9 +133,11 @@ reach = [kernel + max([b[5] - b[4] for b in bounds if b[4] <= z <= b[5]] or [0.0
 vtks = sorted((case / "VTK").glob("fines_[0-9]*.vtk"), key=lambda p: int(p.stem.split("_")[-1])) \
     if (case / "VTK").is_dir() else []
 zs = None
+fines = None
 if vtks:
     from paraview.simple import LegacyVTKReader
-    pts = servermanager.Fetch(LegacyVTKReader(FileNames=[str(vtks[-1])]))
+    fines = LegacyVTKReader(FileNames=[str(vtks[-1])])
+    pts = servermanager.Fetch(fines)
     zs = [pts.GetPoint(i)[2] for i in range(pts.GetNumberOfPoints())]
     print(f"particles: {vtks[-1].name}, {len(zs)} fines (fines.csv: {nIn} in the mesh); kernel radius"
           f" {kernel * 1e3:.3g} mm; reach from each area plane (kernel + tallest cut cell) "
@@ -147,6 +149,16 @@ if vtks:
 else:
     print("FAIL: no particle VTK file VTK/fines_<step>.vtk")
     ok = False
+
+
+def counts(lo, hi, rlo, rhi):
+    """Of the dump's fines, those whose sphere of radius rlo/rhi (at the
+    plane lo/hi) stays between the planes, and those that reach a plane."""
+    inside = sum(1 for z in zs if lo + rlo <= z <= hi - rhi)
+    near = sum(1 for z in zs if abs(z - lo) < rlo or abs(z - hi) < rhi)
+    return inside, near
+
+
 for k in range(5):
     lo = Clip(Input=reader, ClipType="Plane")
     lo.ClipType.Origin = [0, 0, areas[k]]
@@ -166,16 +178,8 @@ for k in range(5):
         print(line)
         continue
     r = 0.5 * g["dFine"]
-
-    def counts(rlo, rhi):
-        """fines whose sphere of radius rlo/rhi (at the lower/upper plane)
-        stays inside the area, and those that reach one of its planes."""
-        inside = sum(1 for z in zs if areas[k] + rlo <= z <= areas[k + 1] - rhi)
-        near = sum(1 for z in zs if abs(z - areas[k]) < rlo or abs(z - areas[k + 1]) < rhi)
-        return inside, near
-
-    fIn, fNear = counts(reach[k], reach[k + 1])
-    cIn, cCut = counts(r, r)
+    fIn, fNear = counts(areas[k], areas[k + 1], reach[k], reach[k + 1])
+    cIn, cCut = counts(areas[k], areas[k + 1], r, r)
     eps = 1e-9 * vFine
     fieldOk = fIn * vFine - eps <= v <= (fIn + fNear) * vFine + eps
     csvOk = cIn * vFine * (1 - 2e-5) - eps <= vCsv <= (cIn + cCut) * vFine * (1 + 2e-5) + eps
@@ -194,8 +198,8 @@ sl.SliceType.Normal = [0, 1, 0]
 disp = Show(sl, view)
 ColorBy(disp, ("CELLS", "holdUp"))
 disp.SetScalarBarVisibility(view, True)
-if vtks:
-    Show(LegacyVTKReader(FileNames=[str(vtks[-1])]), view)
+if fines is not None:
+    Show(fines, view)
 view.CameraPosition = [0, -0.6, 0.1]
 view.CameraFocalPoint = [0, 0, 0.05]
 view.CameraViewUp = [0, 0, 1]

@@ -284,16 +284,24 @@ def results():
           f"{dpExpansion:.4g} Pa; a uniform jet through the exact orifice: {dpExact:.4g} Pa")
 
 
+class Checklist:
+    """Prints each check as ok or FAIL and remembers whether all passed."""
+
+    def __init__(self):
+        self.ok = True
+
+    def need(self, cond, msg):
+        print(("  ok    " if cond else "  FAIL  ") + msg)
+        self.ok = self.ok and bool(cond)
+
+
 def check():
-    ok = True
+    checks = Checklist()
+    need = checks.need
     with open(here / "postProcessing" / "orifice.csv") as f:
         s = {k: float(v) for k, v in next(csv.DictReader(f)).items()}
     with open(here / "postProcessing" / "pressureDrop.csv") as f:
         header = next(csv.reader(f))
-    def need(cond, msg):
-        nonlocal ok
-        print(("  ok    " if cond else "  FAIL  ") + msg)
-        ok = ok and cond
     need(header == ["time", "dp"], f"pressureDrop.csv header {header}")
     # incompressible: in = out to the pressure solver's tolerance (1e-7
     # on p, a few 1e-6 of the flow on the quick mesh)
@@ -309,11 +317,11 @@ def check():
     # it, which the smooth converging inlet of the spheres does not give
     if mode == "smoke":
         print("  (smoke: the flow is not developed; its pressure drop is not checked)")
-        return ok
+        return checks.ok
     r = s["dp_end"] / s["dp_expansion"]
     need(1.0 <= r <= 1.6, f"prism pressure drop {s['dp_end']:.4g} Pa / expansion loss "
          f"{s['dp_expansion']:.4g} Pa = {r:.3f} (allowed 1.0-1.6)")
-    return ok
+    return checks.ok
 
 
 # ---- singleParticle: one coupled run per drop --------------------------------
@@ -663,12 +671,8 @@ def check_coupled(case):
     out = here / "postProcessing"
     dirs = [r.parent for r in sorted((here / "runs").glob("*/run.info"))]
     runs = [read_run_info(d) for d in dirs] if case == "singleParticle" else [dict(name=d.name) for d in dirs]
-    ok = True
-
-    def need(cond, msg):
-        nonlocal ok
-        print(("  ok    " if cond else "  FAIL  ") + msg)
-        ok = ok and cond
+    checks = Checklist()
+    need = checks.need
 
     def table(name, header, rows_at_least=1, rows_exactly=None):
         f = out / name
@@ -716,8 +720,8 @@ def check_coupled(case):
     for name in pngs:
         png = out / f"{name}.png"
         need(png.is_file() and png.stat().st_size > 1000, f"plot {png.name}")
-    print(f"orifice.py check {case}: {'PASS' if ok else 'FAIL'}")
-    return ok
+    print(f"orifice.py check {case}: {'PASS' if checks.ok else 'FAIL'}")
+    return checks.ok
 
 
 if __name__ == "__main__":

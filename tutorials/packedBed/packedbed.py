@@ -512,6 +512,15 @@ def read_foam_list(path):
     return out
 
 
+def patch_faces(mesh, patch):
+    """(startFace, nFaces) of a patch in polyMesh/boundary of folder `mesh`."""
+    btext = (mesh / "boundary").read_text()
+    i = btext.index(f"    {patch}\n")
+    block = btext[i:btext.index("}", i)]
+    get = lambda key: int(block.split(key)[1].split(";")[0])
+    return get("startFace"), get("nFaces")
+
+
 def walls_stl(patch="walls", out="walls.stl"):
     """The DEM walls: the gas mesh's wall patch as an STL, its axis-aligned
     faces merged into maximal rectangles (the stair-stepped mesh's walls are
@@ -521,11 +530,7 @@ def walls_stl(patch="walls", out="walls.stl"):
     mesh = here / "constant" / "polyMesh"
     pts = [tuple(float(w) for w in l.strip("()").split()) for l in read_foam_list(mesh / "points")]
     faces = [[int(w) for w in l[l.index("(") + 1:l.index(")")].split()] for l in read_foam_list(mesh / "faces")]
-    btext = (mesh / "boundary").read_text()
-    i = btext.index(f"    {patch}\n")
-    block = btext[i:btext.index("}", i)]
-    get = lambda key: int(block.split(key)[1].split(";")[0])
-    start, n = get("startFace"), get("nFaces")
+    start, n = patch_faces(mesh, patch)
     groups = {}
     tris = []
     for f in faces[start:start + n]:
