@@ -38,8 +38,10 @@ FixFrozen::FixFrozen(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg), f
             excludePairs_ = args.onOff(key);
         else if (key == "prune_list")
             pruneList_ = args.onOff(key);
+        else if (key == "mesh_walls")
+            excludeMeshWalls_ = args.choice(key, {"exclude", "keep"}) == "exclude";
         else
-            args.unknown(key, "exclude_pairs, prune_list");
+            args.unknown(key, "exclude_pairs, prune_list, mesh_walls");
     }
     vector_flag = 1;
     size_vector = 2;
@@ -88,7 +90,7 @@ void FixFrozen::post_create()
 
 void FixFrozen::init()
 {
-    if (excludePairs_)
+    if (excludePairs_ && excludeMeshWalls_)
         excludeFromMeshWalls();
     for (int f = 0; f < modify->nfix; ++f)
     {

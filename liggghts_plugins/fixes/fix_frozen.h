@@ -1,4 +1,5 @@
 // fix ID GROUP bedflow/frozen [exclude_pairs yes|no] [prune_list yes|no]
+//                              [mesh_walls exclude|keep]
 //
 // A restrained (frozen) bed: the atoms of GROUP are never integrated and stay
 // bitwise still, yet take part in contacts as infinite-mass partners (the
@@ -8,7 +9,9 @@
 // frozen-frozen pairs from the neighbour lists (`neigh_modify exclude group
 // GROUP GROUP`), which otherwise dominate the cost of a large bed, and
 // the frozen atoms from the mesh walls' neighbour lists (their contacts with
-// a wall would be resolved every step for nothing). With prune_list yes
+// a wall would be resolved every step for nothing; mesh_walls keep leaves
+// the walls' lists alone, for a deck whose mesh walls must list every atom,
+// e.g. a pour that freezes its lower layers as it goes). With prune_list yes
 // (the default), after each neighbour build it drops from the pair's list
 // the atoms that own no pair and are no one's partner (the frozen bed away
 // from the mobile particles): LIGGGHTS' granular pair visits every listed
@@ -48,6 +51,7 @@ private:
 
     bool excludePairs_ = true;
     bool pruneList_ = true;
+    bool excludeMeshWalls_ = true;
     double listed_counts_[2] = {0.0, 0.0};
     bool warned_ = false;
     std::string freezeId_;

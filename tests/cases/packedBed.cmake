@@ -21,6 +21,21 @@ add_test(NAME case.packedBed.case2.steppedSmoke
                  bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh case2 ${CASE_WORK}/packedBed/case2-stepped-smoke)
 set_tests_properties(case.packedBed.case2.steppedSmoke PROPERTIES LABELS "case" TIMEOUT 900)
 
+# Case 3's smoke with the fines' rotation off (BEDFLOW_ROTATION=off: fix nve,
+# as the study's decks; on, nve/sphere, is the default): that path runs and
+# passes the same checks; a value other than on|off is refused by name
+add_test(NAME case.packedBed.case3.rotationOffSmoke
+         COMMAND ${CMAKE_COMMAND} -E env BEDFLOW_ROTATION=off
+                 bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh case3 ${CASE_WORK}/packedBed/case3-rotation-off-smoke)
+set_tests_properties(case.packedBed.case3.rotationOffSmoke PROPERTIES LABELS "case" TIMEOUT 900)
+add_test(NAME case.packedBed.badRotation
+         COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && cp -r \"$2\" \"$1/\" && cd \"$1/case3\" && \
+                 if BEDFLOW_ROTATION=sideways ./Allrun --smoke > out 2>&1; then echo 'FAIL: accepted'; cat out; exit 1; fi; \
+                 cat out; grep -q \"BEDFLOW_ROTATION 'sideways' is not allowed: 'on'\" out && grep -q \"'off'\" out \
+                 && ! grep -q Traceback out"
+                 bash ${CASE_WORK}/packedBed/badRotation ${CMAKE_CURRENT_LIST_DIR}/../../tutorials/packedBed/case3)
+set_tests_properties(case.packedBed.badRotation PROPERTIES LABELS "case" TIMEOUT 120)
+
 # The wall pressure probes lie in the wall's cell layer, for every mode and
 # both meshes, models A and B (tests/cases/wallprobes.sh: blockMesh only,
 # about 20 s)

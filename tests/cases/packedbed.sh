@@ -9,6 +9,8 @@
 #   - the same check run again here on the scratch copy's files
 #   - the injected count follows the set count rate: floor(rate x t) at the
 #     last row (bedflow/inject delivers whole particles, deterministically)
+#   - the mesh's coupling settings and the fines' integrator (BEDFLOW_MESH,
+#     BEDFLOW_ROTATION) reached the solver and LIGGGHTS
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 case="$1"; dst="$2"; shift 2
@@ -32,6 +34,10 @@ else
         || { echo "FAIL: the stepped mesh's fixed bed is not divided and unsmoothed (log.demPimpleFoam)"; exit 1; }
     [ -f log.subsetMesh ] || { echo "FAIL: BEDFLOW_MESH=stepped did not cut the box (no log.subsetMesh)"; exit 1; }
 fi
+# the fines' integrator follows BEDFLOW_ROTATION (on: nve/sphere, off: nve)
+want=nve/sphere; [ "${BEDFLOW_ROTATION:-on}" = off ] && want=nve
+grep -Eq "^fix +integrate fines $want\s*$" log.liggghts \
+    || { echo "FAIL: BEDFLOW_ROTATION=${BEDFLOW_ROTATION:-on} but the fines are not integrated by fix $want (log.liggghts)"; exit 1; }
 /usr/bin/python3 - "$here/../../tutorials/packedBed" <<'PY'
 import csv, math, pathlib, sys
 sys.path.insert(0, sys.argv[1])

@@ -114,7 +114,9 @@ bedflow_bad_input(advisor_missing_value "fix adv all bedflow/advisor fall_height
 bedflow_bad_input(advisor_expect_bad_type "fix adv all bedflow/advisor expect 7 0.001 1000"
   --var e=0.5 --expect "keyword 'expect (type)' has value '7'" --expect "allowed: an atom type 1..2")
 bedflow_bad_input(frozen_unknown_keyword "fix bedfix bed bedflow/frozen exclude yes"
-  --var e=0.5 --expect "fix bedflow/frozen (id bedfix): unknown keyword 'exclude'" --expect "allowed keywords: exclude_pairs, prune_list")
+  --var e=0.5 --expect "fix bedflow/frozen (id bedfix): unknown keyword 'exclude'" --expect "allowed keywords: exclude_pairs, prune_list, mesh_walls")
+bedflow_bad_input(frozen_bad_mesh_walls "fix bedfix bed bedflow/frozen mesh_walls drop"
+  --var e=0.5 --expect "fix bedflow/frozen (id bedfix)" --expect "mesh_walls" --expect "'drop'" --expect "exclude|keep")
 bedflow_bad_input(frozen_group_all "fix bedfix all bedflow/frozen"
   --var e=0.5 --expect "fix bedflow/frozen (id bedfix): group 'all' cannot be frozen")
 bedflow_bad_input(frozen_but_integrated "fix bedfix bed bedflow/frozen\nfix nve2 all nve/sphere"

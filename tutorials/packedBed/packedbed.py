@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Geometry, bed and results of the packed-bed tutorials (spec section 2).
 
-  packedbed.py setup CASE MODE [ogrid] writes system/blockMeshDict, topoSetDict,
+  packedbed.py setup CASE MODE [MESH [ROTATION]] writes system/blockMeshDict, topoSetDict,
                                      geometry.in
                                      (LIGGGHTS variables), system/runParameters
                                      (times and taps for controlDict) and
@@ -329,13 +329,17 @@ actions
 """
 
 
-def setup(case, mode, mesh="ogrid"):
+def setup(case, mode, mesh="ogrid", rotation="on"):
     if case not in CASES or mode not in MODES:
         sys.exit(f"packedbed.py setup: unknown case '{case}' or mode '{mode}'. "
                  f"Cases: {', '.join(CASES)}; modes: {', '.join(MODES)}")
     if mesh not in ("ogrid", "stepped"):
         sys.exit(f"packedbed.py setup: BEDFLOW_MESH '{mesh}' is not allowed: 'ogrid' (the default: the study's"
                  " diffuser cone and column on an O-grid) or 'stepped' (a stair-stepped Cartesian mesh)")
+    if rotation not in ("on", "off"):
+        sys.exit(f"packedbed.py setup: BEDFLOW_ROTATION '{rotation}' is not allowed: 'on' (the default: the fines"
+                 " rotate, fix nve/sphere, no rolling friction) or 'off' (as the study's decks: fix nve, the fines"
+                 " slide and never turn)")
     c, m = CASES[case], dict(MODES[mode])
     m["Kf"], m["demDt"] = fines_contact(c, m["cfdDt"])
     stretch = os.environ.get("BEDFLOW_END_TIME")
@@ -404,6 +408,7 @@ def setup(case, mode, mesh="ogrid"):
            "include         bed.in"]
     dem += [f"variable        {k} equal {v[k]}" for k in v if k not in bedKeys and k != "areas"]
     dem.append(f'variable        areas string "{v["areas"]}"')
+    dem.append(f"variable        fineIntegrator string {'nve/sphere' if rotation == 'on' else 'nve'}")
     (here / "geometry.in").write_text("\n".join(dem) + "\n")
     sample = max(1, round(0.002 / m["cfdDt"])) if mode != "smoke" else 1
     of = ["// Numbers of this case and mode (written by ../packedbed.py setup), read by controlDict",
@@ -414,7 +419,7 @@ def setup(case, mode, mesh="ogrid"):
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
     (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx, m["bedSmoothing"]))
-    env = {"CASE": case, "MODE": mode, "MESH": mesh, "AREAS": v["areas"],
+    env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
     print(f"=== {case} ({mode} mode): what differs from the study (spec section 2) ===")
@@ -441,6 +446,11 @@ def setup(case, mode, mesh="ogrid"):
     print(f"- DEM: fines spring K = {m['Kf']:g} N/m (deck: {c['Kdeck']:g}) with dt = {m['demDt']:g} s (deck: 1e-5, "
           f"1-2 steps per contact, refused by the advisor); 20 steps per fine-fine contact and <= 5 % overlap")
     print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
+    if rotation == "on":
+        print("- the fines rotate (fix nve/sphere, no rolling friction); the decks run without rotation:"
+              " BEDFLOW_ROTATION=off does (fix nve)")
+    else:
+        print("- the fines do not rotate, as in the decks (BEDFLOW_ROTATION=off: fix nve; they slide on contact)")
     if mesh == "ogrid":
         print(f"- CFD: O-grid of the cone and column (study: a polar grid 150 x 12 x 42), deltaT {m['cfdDt']:g} s"
               f" (deck: 1e-4); fixed bed: voidFraction spread, smoothed over {1000 * m['bedSmoothing']:g} mm,")
@@ -1011,7 +1021,7 @@ def ordering(dirs, at=None, available=False, xfail=()):
 if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
     if cmd == "setup":
-        setup(sys.argv[2], sys.argv[3], *sys.argv[4:5])
+        setup(sys.argv[2], sys.argv[3], *sys.argv[4:6])
     elif cmd == "bed":
         bed()
     elif cmd == "walls":
