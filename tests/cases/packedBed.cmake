@@ -36,6 +36,14 @@ add_test(NAME case.packedBed.badRotation
                  bash ${CASE_WORK}/packedBed/badRotation ${CMAKE_CURRENT_LIST_DIR}/../../tutorials/packedBed/case3)
 set_tests_properties(case.packedBed.badRotation PROPERTIES LABELS "case" TIMEOUT 120)
 
+# The pour in layers (the full column's path: each settled layer frozen, the
+# beads below its free band stored off the DEM and read back; no quick or
+# smoke case takes it): a short bed in two layers on 2 ranks against one layer
+# (tests/cases/layeredpour.sh), about a minute and a half
+add_test(NAME case.packedBed.layeredPour
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/layeredpour.sh ${CASE_WORK}/packedBed/layeredPour)
+set_tests_properties(case.packedBed.layeredPour PROPERTIES LABELS "case" TIMEOUT 900)
+
 # The wall pressure probes lie in the wall's cell layer, for every mode and
 # both meshes, models A and B (tests/cases/wallprobes.sh: blockMesh only,
 # about 20 s)
