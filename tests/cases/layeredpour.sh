@@ -13,9 +13,10 @@
 #    would overlap by far more);
 #  - the alumina's porosity (z 0.069-0.081, across the seam at 0.075) is
 #    within 0.02 of the one-layer pour's, and its bead count within 4 %:
-#    the two pours differ only by the freeze, and a pour is chaotic
-#    (session 13: 0.4152 against 0.4181, 3045 against 2998 beads).
-# About a minute.
+#    the two pours differ by the freeze and the rank count, and a pour is
+#    chaotic (session 13: 0.4104 against 0.4181, 3046 against 2998 beads;
+#    the layered pour on 1 rank gave 0.4152 and 3045).
+# About 100 s.
 #   layeredpour.sh <scratch folder>
 here="$(cd "$(dirname "$0")" && pwd)"
 export BEDFLOW_DIR="$(cd "$here/../.." && pwd)"

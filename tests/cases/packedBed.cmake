@@ -39,7 +39,7 @@ set_tests_properties(case.packedBed.badRotation PROPERTIES LABELS "case" TIMEOUT
 # The pour in layers (the full column's path: each settled layer frozen, the
 # beads below its free band stored off the DEM and read back; no quick or
 # smoke case takes it): a short bed in two layers on 2 ranks against one layer
-# (tests/cases/layeredpour.sh), about a minute and a half
+# (tests/cases/layeredpour.sh), about 100 s
 add_test(NAME case.packedBed.layeredPour
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/layeredpour.sh ${CASE_WORK}/packedBed/layeredPour)
 set_tests_properties(case.packedBed.layeredPour PROPERTIES LABELS "case" TIMEOUT 900)
