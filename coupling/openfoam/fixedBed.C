@@ -8,6 +8,7 @@
 #include "mathematicalConstants.H"
 #include "fvcGrad.H"
 #include "OStringStream.H"
+#include "Map.H"
 
 #include <fstream>
 #include <sstream>
@@ -29,29 +30,48 @@ Foam::scalarList spreadRadiusOverCell
 {
     using namespace Foam;
     const scalarField& V = mesh.V();
+    // this rank's part of the mesh lies in its points' box: a centre
+    // outside it is in none of this rank's cells, and the octree (whose
+    // search for a point outside its box still ends in a leaf and tests
+    // every cell there) is not asked
+    const boundBox localBb(mesh.points(), false);
     scalarList cellSize(centres.size(), 0.0);
     scalarList nHolding(centres.size(), 0.0);
-    scalarList nearestSize(centres.size(), GREAT);
-    scalarList nearestDistance(centres.size(), GREAT);
-    scalarList localDistance(centres.size(), GREAT);
     forAll(centres, i)
     {
-        const label celli = mesh.findCell(centres[i], polyMesh::CELL_TETS);
+        const label celli =
+            localBb.contains(centres[i])
+          ? mesh.findCell(centres[i], polyMesh::CELL_TETS) : -1;
         if (celli >= 0)
         {
             cellSize[i] = Foam::cbrt(V[celli]);
             nHolding[i] = 1;
         }
-        else if (mesh.nCells())
+    }
+    // a centre on a face between ranks may be held twice: the mean
+    Pstream::listCombineGather(cellSize, plusEqOp<scalar>());
+    Pstream::listCombineScatter(cellSize);
+    Pstream::listCombineGather(nHolding, plusEqOp<scalar>());
+    Pstream::listCombineScatter(nHolding);
+
+    // a centre in no rank's cells (a periodic image) takes the size of the
+    // cell nearest to it over all ranks (the smallest on a tie), as in serial
+    scalarList nearestSize(centres.size(), GREAT);
+    scalarList nearestDistance(centres.size(), GREAT);
+    scalarList localDistance(centres.size(), GREAT);
+    if (mesh.nCells())
+    {
+        forAll(centres, i)
         {
-            const label nearest = mesh.findNearestCell(centres[i]);
-            nearestSize[i] = Foam::cbrt(V[nearest]);
-            localDistance[i] = mag(mesh.C()[nearest] - centres[i]);
+            if (nHolding[i] == 0)
+            {
+                const label nearest = mesh.findNearestCell(centres[i]);
+                nearestSize[i] = Foam::cbrt(V[nearest]);
+                localDistance[i] = mag(mesh.C()[nearest] - centres[i]);
+            }
         }
     }
     nearestDistance = localDistance;
-    // a centre outside the mesh (a periodic image) takes the size of the
-    // cell nearest to it over all ranks (the smallest on a tie), as in serial
     Pstream::listCombineGather(nearestDistance, minEqOp<scalar>());
     Pstream::listCombineScatter(nearestDistance);
     forAll(centres, i)
@@ -61,11 +81,6 @@ Foam::scalarList spreadRadiusOverCell
             nearestSize[i] = GREAT;   // another rank has a nearer cell
         }
     }
-    // a centre on a face between ranks may be held twice: the mean
-    Pstream::listCombineGather(cellSize, plusEqOp<scalar>());
-    Pstream::listCombineScatter(cellSize);
-    Pstream::listCombineGather(nHolding, plusEqOp<scalar>());
-    Pstream::listCombineScatter(nHolding);
     Pstream::listCombineGather(nearestSize, minEqOp<scalar>());
     Pstream::listCombineScatter(nearestSize);
 
@@ -143,11 +158,21 @@ Foam::bedflow::fixedBed::fixedBed
     label nLocated = 0;
     const vectorField nHat(faceUnitNormals(mesh));
     scalarList placed(centres.size(), 0.0);  // per particle: share located on this rank
+    const boundBox localBb(mesh.points(), false);  // this rank's part
+    Map<scalar> beadShares;  // one bead's: its share in each local cell
     forAll(centres, particlei)
     {
         const point& c = centres[particlei];
         // the kernel: the bead, or a sphere of radius smoothingLength
         const scalar r = max(0.5*diameters[particlei], props.fixedBedSmoothingLength);
+        // every kernel point lies within r of the centre: a kernel clear of
+        // this rank's box has none here (with thousands of points per bead,
+        // each one a failed octree search, that was most of the set-up time
+        // of a large bed on several ranks)
+        if (!localBb.overlaps(c, sqr(r*(1 + 1e-6) + ROOTVSMALL)))
+        {
+            continue;
+        }
         // consecutive kernel points are neighbours: each starts the walk
         // to the next
         label hint = -1;
@@ -161,15 +186,25 @@ Foam::bedflow::fixedBed::fixedBed
             (
                 c.x() + r*sp.offset[0], c.y() + r*sp.offset[1], c.z() + r*sp.offset[2]
             );
-            const label celli = findCellFrom(mesh, nHat, pt, hint);
+            const label celli =
+                localBb.contains(pt) ? findCellFrom(mesh, nHat, pt, hint) : -1;
             if (celli >= 0)
             {
                 hint = celli;
-                cellParticles[celli].append(particlei);
-                cellShares[celli].append(sp.share);
+                beadShares(celli, 0.0) += sp.share;
                 placed[particlei] += sp.share;
             }
         }
+        // one share per cell the bead reaches: the spread kernel has
+        // thousands of points per bead (a 12 mm kernel over 3.5 mm cells:
+        // about 7,000), kept one by one they took about 12 bytes a point,
+        // over 20 GB for case 1's 264,000 beads
+        forAllConstIters(beadShares, iter)
+        {
+            cellParticles[iter.key()].append(particlei);
+            cellShares[iter.key()].append(iter.val());
+        }
+        beadShares.clear();
         if (placed[particlei] > 0) ++nLocated;
     }
     diameters_.transfer(diameters);
