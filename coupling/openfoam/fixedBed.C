@@ -108,6 +108,12 @@ Foam::bedflow::fixedBed::fixedBed
     nOutside_(0),
     volumeInMesh_(0)
 {
+    // Cell search with tet decomposition builds its face decomposition with
+    // parallel transfers on first use: build it now, on every rank together,
+    // since a rank whose box holds no bead never searches (as demCoupling)
+    (void)mesh.tetBasePtIs();
+    (void)mesh.cellTree();
+
     const fileName& file = props.fixedBedFile;
     std::ifstream in(file.c_str());
     if (!in)
