@@ -21,6 +21,17 @@ inline vectorField faceUnitNormals(const polyMesh& mesh)
 }
 
 
+//- Build what polyMesh::findCell with CELL_TETS builds on first use, the
+//  face decomposition with parallel transfers among them: call it on every
+//  rank together, before a search that some ranks may never make (a rank
+//  that holds no particle, or whose box holds no bead)
+inline void prepareCellSearch(const polyMesh& mesh)
+{
+    (void)mesh.tetBasePtIs();
+    (void)mesh.cellTree();
+}
+
+
 //- The cell holding pt, -1 if none on this rank. From the hint cell (a
 //  particle's last cell, or the cell of its previous kernel point), a walk:
 //  in each cell the face whose plane pt lies furthest beyond leads to the

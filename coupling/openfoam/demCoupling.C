@@ -135,11 +135,9 @@ Foam::bedflow::demCoupling::demCoupling
             << exit(FatalIOError);
     }
 
-    // Cell search with tet decomposition builds its face decomposition with
-    // parallel transfers on first use: build it now, on every rank together,
-    // not later on whichever rank first holds a particle
-    (void)mesh.tetBasePtIs();
-    (void)mesh.cellTree();
+    // on every rank together, not later on whichever rank first holds a
+    // particle
+    prepareCellSearch(mesh);
     (void)mesh.cells();
 
     // Each rank's CFD box, shared once

@@ -16,25 +16,25 @@
 namespace
 {
 //- Per bead: its radius over the size of the cell holding its centre, the
-//  same on every rank, since every rank locates every bead's points (the
-//  sets must agree). A bead whose centre lies outside the mesh (a periodic
-//  image straddling a side) takes the size of the cell nearest to its
-//  centre over all ranks. The kernel radius is the bead's, or L if larger.
+//  same on every rank (reduced over them), since it sets the kernel points
+//  each rank locates (the sets must agree). A bead whose centre lies
+//  outside the mesh (a periodic image straddling a side) takes the size of
+//  the cell nearest to its centre over all ranks. The kernel radius is the
+//  bead's, or L if larger. localBb: this rank's points' box.
 Foam::scalarList spreadRadiusOverCell
 (
     const Foam::fvMesh& mesh,
     const Foam::UList<Foam::point>& centres,
     const Foam::UList<Foam::scalar>& diameters,
-    const Foam::scalar L
+    const Foam::scalar L,
+    const Foam::boundBox& localBb
 )
 {
     using namespace Foam;
     const scalarField& V = mesh.V();
-    // this rank's part of the mesh lies in its points' box: a centre
-    // outside it is in none of this rank's cells, and the octree (whose
-    // search for a point outside its box still ends in a leaf and tests
-    // every cell there) is not asked
-    const boundBox localBb(mesh.points(), false);
+    // a centre outside this rank's box is in none of its cells: the octree
+    // (whose search for a point outside its box still ends in a leaf and
+    // tests every cell there) is not asked
     scalarList cellSize(centres.size(), 0.0);
     scalarList nHolding(centres.size(), 0.0);
     forAll(centres, i)
@@ -108,11 +108,8 @@ Foam::bedflow::fixedBed::fixedBed
     nOutside_(0),
     volumeInMesh_(0)
 {
-    // Cell search with tet decomposition builds its face decomposition with
-    // parallel transfers on first use: build it now, on every rank together,
-    // since a rank whose box holds no bead never searches (as demCoupling)
-    (void)mesh.tetBasePtIs();
-    (void)mesh.cellTree();
+    // on every rank together: a rank whose box holds no bead never searches
+    prepareCellSearch(mesh);
 
     const fileName& file = props.fixedBedFile;
     std::ifstream in(file.c_str());
@@ -149,12 +146,17 @@ Foam::bedflow::fixedBed::fixedBed
         diameters.append(d);
     }
 
+    // this rank's part of the mesh lies in its points' box
+    const boundBox localBb(mesh.points(), false);
     const auto model =
         ::bedflow::coupling::voidFractionModelFromName(props.fixedBedVoidFraction);
     const scalarList radiusOverCell
     (
         model == ::bedflow::coupling::VoidFractionModel::spread
-      ? spreadRadiusOverCell(mesh, centres, diameters, props.fixedBedSmoothingLength)
+      ? spreadRadiusOverCell
+        (
+            mesh, centres, diameters, props.fixedBedSmoothingLength, localBb
+        )
       : scalarList(centres.size(), 0.0)
     );
 
@@ -164,7 +166,6 @@ Foam::bedflow::fixedBed::fixedBed
     label nLocated = 0;
     const vectorField nHat(faceUnitNormals(mesh));
     scalarList placed(centres.size(), 0.0);  // per particle: share located on this rank
-    const boundBox localBb(mesh.points(), false);  // this rank's part
     Map<scalar> beadShares;  // one bead's: its share in each local cell
     forAll(centres, particlei)
     {
