@@ -242,7 +242,7 @@ add_test(NAME case.coupling.nonOrthogonalCellCentred
 set_tests_properties(case.coupling.nonOrthogonalCellCentred PROPERTIES LABELS "case" TIMEOUT 300)
 
 # Long tier (./Alltest --long): the settling validation's full variant
-# (0.596 mm at d/dx 0.3 judged, the rest reported), and the mutation check:
+# (0.596 mm at d/dx 0.3, Gidaspow, explicit coupling; all judged), and the mutation check:
 # deliberate faults in the production code, each of which a named
 # default-tier test must catch (tests/mutations/run; a scratch copy is built
 # and tested once per fault, 1-3 hours)

@@ -9,11 +9,19 @@ Reference: the Schiller-Naumann force balance (Schiller & Naumann 1933),
     (rho_p - rho_f) V_p g = (1/2) C_D(Re) rho_f (pi d^2/4) v^2,
 solved for v by fixed-point iteration (the gas's buoyancy enters through
 the pressure-gradient force in the solver, so it is in the balance too).
-Tolerance 2 % at particle-to-cell size ratios 0.1 and 0.3 with the
-Schiller-Naumann law and the default coupling (divided void fraction,
-smoothed over 2 cells); other rows are reported, not judged: Gidaspow, d/dx
-1, and the one-cell coupling (centre model, no smoothing), which feels its
-own disturbance of the gas (+3.1 % at d/dx 0.3).
+Judged within 2 %: every run at a particle-to-cell size ratio of 0.1 or
+0.3 with the default coupling (divided void fraction, smoothed over 2
+cells), with Schiller-Naumann or Gidaspow. Gidaspow is Wen-Yu above a gas
+fraction of 0.8, which is Schiller-Naumann times alpha_f^-2.65 with C_D at
+alpha_f Re: a 0.388 mm particle spread over a sphere of 2 cells' radius at
+d/dx 0.3 leaves alpha_f > 0.999, which moves the balance by less than
+0.3 %. The 2 % is the time-integration and extrapolation error allowed
+(the judged runs come within 0.1 %), well inside the scatter of the
+standard drag curve that Schiller-Naumann fits (about 5 % for Re < 800,
+Clift, Grace & Weber 1978, chapter 5).
+Reported, not judged (--compare): d/dx 1, where the spread particle makes
+alpha_f differ from 1 by a few per cent, and the one-cell coupling (centre
+model, no smoothing), which feels its own disturbance of the gas.
 
 The particle starts at the reference speed; its simulated terminal velocity
 is the asymptote of v(t), taken as the Aitken extrapolation of three
@@ -108,7 +116,7 @@ def evaluate(runs):
         # judged: the default coupling (divided, smoothed) with the law the
         # reference solves; the one-cell coupling is the comparison that
         # shows what the smoothing removes
-        judged = (law == "SchillerNaumann" and ratio <= 0.3 + 1e-12
+        judged = (law in ("SchillerNaumann", "Gidaspow") and ratio <= 0.3 + 1e-12
                   and info.get("voidFraction") == "divided" and float(info.get("smoothing", 0)) > 0)
         status = ("ok" if abs(err) <= 0.02 else "FAIL") if judged else "reported"
         ok &= status != "FAIL"
