@@ -34,16 +34,14 @@ import sys
 ERGUN = dict(rho=1.2, mu=1.8e-5, d=4.48e-3, U=0.88, z1=0.0672, z2=0.1120)
 
 # --- hindered settling (tutorials/validation/hinderedSettling): glass beads
-# of 0.2 mm, density 2500, in water, box 4 x 4 x 20 mm periodic sideways.
-# The tutorial's lattice (sc 0.34729 mm) puts 12 beads across a 4 mm periodic
-# side, so the first and last beads of a row are 0.18 mm apart across the
-# periodic boundary: they overlap by 10 % of d at t = 0, and the lattice's
-# solid fraction is 0.1086, not 0.10. Here both codes get one lattice that is
-# periodic: 11 x 11 beads across (spacing 4/11 mm), layers 0.31678 mm apart
-# from z = 2 mm, so that the solid fraction is 0.1000 exactly, and no bead
-# touches another.
+# of 0.2 mm, density 2500, in water, box 4.16748 x 4.16748 x 20 mm periodic
+# sideways (the tutorial's blockMeshDict and in.liggghts). The lattice is the
+# tutorial's: simple cubic of spacing 4.16748/12 mm = 0.34729 mm, 12 beads
+# across, so it closes across the periodic boundaries, from z = 2 mm; solid
+# fraction 0.1000 and no bead touches another. The box side is read from the
+# tutorial's blockMeshDict and checked against it, so the two cannot drift.
 SETTLING = dict(rho_f=1000.0, mu=1e-3, g=9.81, rho_p=2500.0, d=2e-4,
-                box=4e-3, n_side=11, z0=2e-3, z_top=14e-3, phi=0.10,
+                box=4.16748e-3, n_side=12, z0=2e-3, z_top=14e-3, phi=0.10,
                 z_lo=0.005, z_hi=0.009, t_lo=0.06, t_hi=0.16)
 
 
@@ -77,7 +75,19 @@ def settling_lattice():
     return [(x, y, z) for z, y, x in pts], ax, az
 
 
+def check_settling_box():
+    bmd = pathlib.Path(__file__).resolve().parents[2] / "tutorials/validation/hinderedSettling/system/blockMeshDict"
+    text = bmd.read_text()
+    scale = float(re.search(r"^scale\s+([^;]+);", text, re.M).group(1))
+    xs = [float(x) for x in re.findall(r"\(([-0-9.eE+]+) [-0-9.eE+]+ [-0-9.eE+]+\)", text)]
+    side = (max(xs) - min(xs)) * scale
+    if abs(side - SETTLING["box"]) > 1e-9:
+        sys.exit(f"peer.py: {bmd}: box side {side:.8g} m, the peer bench's lattice is for "
+                 f"{SETTLING['box']:.8g} m: update SETTLING in {__file__}")
+
+
 def settling_beads(dpm_case, bedflow_case):
+    check_settling_box()
     pts, ax, az = settling_lattice()
     foam_vector_field(pathlib.Path(dpm_case) / "constant/kinematicCloudPositions", pts,
                       "kinematicCloudPositions")
