@@ -210,9 +210,10 @@ set_tests_properties(case.orifice.singleParticle.momentumExchange PROPERTIES LAB
     FIXTURES_REQUIRED orificeSingleParticleSmoke)
 
 # OpenFOAM's turbulence models in demPimpleFoam (constant/turbulenceProperties):
-# the turbulent channel against pimpleFoam (1e-8) and Dean's correlation
-# (15 %, the tutorial's own checks), and laminar Stokes through the models
-# against the solver's own viscous term (1e-12)
+# the turbulent channel against pimpleFoam (1e-8) and its momentum balance
+# (wall-function stress = h dp/dx, 1 %; Dean's correlation is reported, not
+# judged), and laminar Stokes through the models against the solver's own
+# viscous term (1e-12)
 add_test(NAME case.validation.turbulentChannel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
                  tutorials/validation/turbulentChannel ${CASE_WORK}/turbulentChannel)
