@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Blockage-onset detector of the packed-bed cases (issue 6, spec section 2).
+"""Blockage-onset detector of the packed-bed cases.
 
   detector.py [CASEDIR] [--fill F] [--rise R] [--baseline T] [--csv FILE]
 

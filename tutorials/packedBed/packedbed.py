@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Geometry, bed and results of the packed-bed tutorials (spec section 2).
+"""Geometry, bed and results of the packed-bed tutorials (the study's chapter 2).
 
   packedbed.py setup CASE MODE [MESH [ROTATION]] writes system/blockMeshDict, topoSetDict,
                                      geometry.in
@@ -39,7 +39,7 @@ import sys
 
 here = pathlib.Path.cwd()
 
-# ---- the study (spec section 2) ---------------------------------------------
+# ---- the study (its chapter 2) ----------------------------------------------
 R_IN, R_COL = 0.020, 0.050          # inlet and column radius [m]
 Z_CONE = 0.05196                    # top of the diffuser [m]
 Z_COL_TOP = 0.58196                 # top of the column (study) [m]
@@ -83,10 +83,10 @@ MODES = {
                   cfdDt=2e-4, nIn=4, nR=2, nPer=10,
                   write=0.003, injectEvery=0.0, bedSmoothing=0.008),
     # the study's scale: the whole column, 30 s of injection at the study's
-    # count rate, its CFD step; cells of 10 mm as in the quick mode (the
-    # study's polar grid has 3.9 mm x 4.2 mm, but at 4.17 mm the divided
+    # count rate, its CFD step; stepped cells of 10 mm as in the quick mode
+    # (the study's polar grid has 3.9 mm x 4.2 mm, but at 4.17 mm the divided
     # model puts more than a cell's volume of a 12 mm diffuser bead into one
-    # cell, alpha_f -0.82: that needs the exact spreading model, issue 5);
+    # cell, alpha_f -0.82: the O-grid's fixed bed is spread, mesh_coupling);
     # BEDFLOW_END_TIME=T stops at T (the stretch of docs/cluster.md)
     "full": dict(bedTop=Z_COL_TOP, free=0.02, nBox=10, rateFactor=1.0, inject=30.0, end=30.0,
                  cfdDt=1e-4, nIn=8, nR=4, nPer=24,
@@ -422,7 +422,7 @@ def setup(case, mode, mesh="ogrid", rotation="on"):
     env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
-    print(f"=== {case} ({mode} mode): what differs from the study (spec section 2) ===")
+    print(f"=== {case} ({mode} mode): what differs from the study ===")
     if stretch:
         print(f"- BEDFLOW_END_TIME: the run stops at t = {m['end']:g} s (a stretch of the {mode} mode)")
     if mode != "full":
