@@ -109,6 +109,7 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     smoothingLength(0),
     momentumCoupling("semiImplicit"),
     momentumForm("alphaGradP"),
+    gasMomentum("conservative"),
     pressureGradient("faceFlux"),
     fixedBedDensity(0),
     fixedBedSmoothingLength(0)
@@ -150,12 +151,22 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
         particles == "fixedBed"
       ? wordList
         ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed",
-          "momentumForm", "advisor", "pressureGradient"})
+          "momentumForm", "gasMomentum", "advisor", "pressureGradient"})
       : wordList
         ({"particles", "rhoGas", "dragLaw", "voidFraction", "alphaMin", "fixedBed",
           "liggghts", "smoothingLength", "momentumCoupling", "momentumForm",
-          "advisor", "pressureGradient"})
+          "gasMomentum", "advisor", "pressureGradient"})
     );
+    gasMomentum = getOrDefault<word>("gasMomentum", "conservative");
+    if (gasMomentum != "conservative" && gasMomentum != "convective")
+    {
+        FatalIOErrorInFunction(*this)
+            << "Unknown gasMomentum " << gasMomentum << " in "
+            << name().c_str() << ". Valid forms are: conservative (default:"
+            << " ddt(alpha_f U) + div(alpha_f phi U)), convective (DPMFoam's:"
+            << " minus the continuity error times U)"
+            << exit(FatalIOError);
+    }
     momentumForm = getOrDefault<word>("momentumForm", "alphaGradP");
     if (momentumForm != "alphaGradP" && momentumForm != "gradP")
     {

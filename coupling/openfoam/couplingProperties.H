@@ -46,6 +46,14 @@ Description
                                     // pressure-gradient force) | gradP (the
                                     // gas feels -grad p, particles drag/alpha_f
                                     // and buoyancy); docs/coupling.md
+    gasMomentum     conservative;   // optional: conservative (default;
+                                    // ddt(alpha_f U) + div(alpha_f phi U):
+                                    // gas and particles exchange momentum
+                                    // without loss) | convective (DPMFoam's
+                                    // and CFDEM's: the continuity error
+                                    // alpha_f's change leaves in the step is
+                                    // subtracted, which moves momentum when
+                                    // particles change cells)
     pressureGradient faceFlux;      // optional: faceFlux (default; DPMFoam's:
                                     // the gas velocity corrected with the
                                     // pressure equation's face fluxes, which
@@ -119,6 +127,16 @@ public:
     bool gradPForm() const
     {
         return momentumForm == "gradP";
+    }
+
+    //- conservative (default) or convective: the form of the gas's
+    //  momentum equation
+    word gasMomentum;
+
+    //- True for the convective form
+    bool convectiveGasMomentum() const
+    {
+        return gasMomentum == "convective";
     }
 
     //- faceFlux (default) or cellCentred: how grad p enters the gas

@@ -11,7 +11,7 @@
 // particles' drag is all explicit, -KdDem U0 + KdUp with U0 the gas velocity
 // at the start of the step, which the particles' forces then use as well.
 // The explicit forces enter as face fluxes (phiForces) so that pressure and
-// forces balance face by face, as in DPMFoam.
+// forces balance face by face.
 // This face-flux form (pressureGradient faceFlux, the default) diverges
 // within a few steps on non-orthogonal meshes: a box sheared by 6 degrees
 // blows up in 5 steps, where pimpleFoam runs. The culprit is the velocity
@@ -44,16 +44,23 @@ else
     tStress = -fvm::laplacian(alphafNu, U) - fvc::div(alphafNu*dev2(T(fvc::grad(U))));
 }
 
+// gasMomentum conservative (default): the flux form, so that what the
+// particles lose the gas gains. convective (DPMFoam's) subtracts the
+// continuity error alpha_f's change leaves in the step (the flux is the
+// last step's), which moves momentum when particles change cells.
 tmp<fvVectorMatrix> tUEqn
 (
     fvm::ddt(alphaf, U) + fvm::div(alphaPhi, U)
-  - fvm::Sp(fvc::ddt(alphaf) + fvc::div(alphaPhi), U)
   + tStress
   + fvm::Sp(Kd, U)
  ==
     fvOptions(U)
 );
 fvVectorMatrix& UEqn = tUEqn.ref();
+if (coupling.convectiveGasMomentum())
+{
+    UEqn -= fvm::Sp(fvc::ddt(alphaf) + fvc::div(alphaPhi), U);
+}
 
 UEqn.relax();
 
@@ -62,10 +69,15 @@ fvOptions.constrain(UEqn);
 volScalarField rAU(1.0/UEqn.A());
 surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 
+// The forces as face fluxes weighted like the pressure flux (rAUf times
+// the face force): then the corrector's rAU reconstruct gives the gas each
+// force's full momentum. DPMFoam's flux(rAU F) weights each cell's force
+// with its own rAU, which is larger in cells that hold particles (smaller
+// alpha_f), and creates momentum there.
 surfaceScalarField phiForces
 (
     "phiForces",
-    fvc::flux(rAU*KdUpExplicit) + alphapf*rAUf*(g & mesh.Sf())
+    rAUf*fvc::flux(KdUpExplicit) + alphapf*rAUf*(g & mesh.Sf())
 );
 
 // pressureGradient cellCentred: the cell gradient, alpha_f grad p

@@ -67,6 +67,22 @@ foreach(np 2 4)
   set_tests_properties(case.validation.settling.particleMomentum.np${np} PROPERTIES
       LABELS "case" FIXTURES_REQUIRED settlingNp${np} TIMEOUT 60)
 endforeach()
+# Total momentum of gas and fines in a box periodic on every side, no
+# gravity: what the fines lose the gas must gain, each side computed on its
+# own (the gas's fields, LIGGGHTS' velocities), within the bound the solver
+# tolerances leave (4e-8 of the exchanged momentum; the tutorial's
+# checkMomentum derives it); serial and on 2 and 4 ranks
+add_test(NAME case.validation.momentumConservation
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                 tutorials/validation/periodicMomentum ${CASE_WORK}/periodicMomentum/np1)
+set_tests_properties(case.validation.momentumConservation PROPERTIES LABELS "case" TIMEOUT 300)
+foreach(np 2 4)
+  add_test(NAME case.validation.momentumConservation.np${np}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
+                   tutorials/validation/periodicMomentum ${CASE_WORK}/periodicMomentum/np${np} -np ${np})
+  set_tests_properties(case.validation.momentumConservation.np${np} PROPERTIES
+      LABELS "case;parallel" TIMEOUT 300)
+endforeach()
 add_test(NAME case.smoke.settling.np1
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial.sh
                  tutorials/validation/settling ${SETTLING}/np1 --smoke)
