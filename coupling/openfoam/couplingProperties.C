@@ -109,7 +109,7 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     smoothingLength(0),
     momentumCoupling("semiImplicit"),
     momentumForm("alphaGradP"),
-    gasMomentum("conservative"),
+    gasMomentum("convective"),
     pressureGradient("faceFlux"),
     fixedBedDensity(0),
     fixedBedSmoothingLength(0)
@@ -157,14 +157,14 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
           "liggghts", "smoothingLength", "momentumCoupling", "momentumForm",
           "gasMomentum", "advisor", "pressureGradient"})
     );
-    gasMomentum = getOrDefault<word>("gasMomentum", "conservative");
+    gasMomentum = getOrDefault<word>("gasMomentum", "convective");
     if (gasMomentum != "conservative" && gasMomentum != "convective")
     {
         FatalIOErrorInFunction(*this)
             << "Unknown gasMomentum " << gasMomentum << " in "
-            << name().c_str() << ". Valid forms are: conservative (default:"
-            << " ddt(alpha_f U) + div(alpha_f phi U)), convective (DPMFoam's:"
-            << " minus the continuity error times U)"
+            << name().c_str() << ". Valid forms are: convective (default,"
+            << " DPMFoam's: the continuity error times U subtracted),"
+            << " conservative (ddt(alpha_f U) + div(alpha_f phi U))"
             << exit(FatalIOError);
     }
     momentumForm = getOrDefault<word>("momentumForm", "alphaGradP");

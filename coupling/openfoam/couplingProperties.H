@@ -46,14 +46,14 @@ Description
                                     // pressure-gradient force) | gradP (the
                                     // gas feels -grad p, particles drag/alpha_f
                                     // and buoyancy); docs/coupling.md
-    gasMomentum     conservative;   // optional: conservative (default;
-                                    // ddt(alpha_f U) + div(alpha_f phi U):
-                                    // gas and particles exchange momentum
-                                    // without loss) | convective (DPMFoam's
-                                    // and CFDEM's: the continuity error
-                                    // alpha_f's change leaves in the step is
-                                    // subtracted, which moves momentum when
-                                    // particles change cells)
+    gasMomentum     convective;     // optional: convective (default;
+                                    // DPMFoam's and CFDEM's: the continuity
+                                    // error alpha_f's change leaves in the
+                                    // step is subtracted) | conservative
+                                    // (ddt(alpha_f U) + div(alpha_f phi U):
+                                    // what the particles lose the gas gains
+                                    // also within a single PISO pass);
+                                    // docs/coupling.md
     pressureGradient faceFlux;      // optional: faceFlux (default; DPMFoam's:
                                     // the gas velocity corrected with the
                                     // pressure equation's face fluxes, which
@@ -129,7 +129,7 @@ public:
         return momentumForm == "gradP";
     }
 
-    //- conservative (default) or convective: the form of the gas's
+    //- convective (default) or conservative: the form of the gas's
     //  momentum equation
     word gasMomentum;
 

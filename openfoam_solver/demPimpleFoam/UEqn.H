@@ -44,10 +44,11 @@ else
     tStress = -fvm::laplacian(alphafNu, U) - fvc::div(alphafNu*dev2(T(fvc::grad(U))));
 }
 
-// gasMomentum conservative (default): the flux form, so that what the
-// particles lose the gas gains. convective (DPMFoam's) subtracts the
-// continuity error alpha_f's change leaves in the step (the flux is the
-// last step's), which moves momentum when particles change cells.
+// gasMomentum convective (default, DPMFoam's) subtracts the continuity
+// error that alpha_f's change leaves in the step (the flux is the last
+// step's); within one PISO pass that moves momentum when particles change
+// cells. conservative keeps the flux form, so that what the particles lose
+// the gas gains. Converged outer iterations make the two the same.
 tmp<fvVectorMatrix> tUEqn
 (
     fvm::ddt(alphaf, U) + fvm::div(alphaPhi, U)
