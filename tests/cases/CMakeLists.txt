@@ -67,6 +67,12 @@ foreach(np 2 4)
   set_tests_properties(case.validation.settling.particleMomentum.np${np} PROPERTIES
       LABELS "case" FIXTURES_REQUIRED settlingNp${np} TIMEOUT 60)
 endforeach()
+# A tutorial copied out of the tree and run without etc/bashrc stops at
+# once with a message instead of running on without its functions
+add_test(NAME case.badInput.runFunctionsMissing
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runfunctions_missing.sh ${CASE_WORK}/runFunctionsMissing)
+set_tests_properties(case.badInput.runFunctionsMissing PROPERTIES LABELS "case" TIMEOUT 120)
+
 # Total momentum of gas and fines in a box periodic on every side, no
 # gravity: what the fines lose the gas must gain, each side computed on its
 # own (the gas's fields, LIGGGHTS' velocities), within the bound the solver

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Numerical extremes of issue 7 on the coupled hindered-settling case
+# Numerical extremes of the supported range on the coupled hindered-settling case
 # (tutorials/validation/hinderedSettling, Di Felice in the gradP form, as the
 # tutorial judges it; 0.2 mm glass beads in water, solid fraction 0.10):
 #   outside the supported range, the run is refused with a clear message and

@@ -14,7 +14,7 @@
 #  - the alumina's porosity (z 0.069-0.081, across the seam at 0.075) is
 #    within 0.02 of the one-layer pour's, and its bead count within 4 %:
 #    the two pours differ by the freeze and the rank count, and a pour is
-#    chaotic (session 13: 0.4104 against 0.4181, 3046 against 2998 beads;
+#    chaotic (one measured pair: 0.4104 against 0.4181, 3046 against 2998 beads;
 #    the layered pour on 1 rank gave 0.4152 and 3045).
 # About 100 s.
 #   layeredpour.sh <scratch folder>

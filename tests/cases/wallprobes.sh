@@ -4,8 +4,8 @@
 # the wall's layer, for each mode (smoke, quick, full) and mesh (the O-grid
 # and the stair-stepped box), models A (case 1) and B (case 2): the mesh is
 # made (blockMesh, and topoSet/subsetMesh for the stepped one) and the cell
-# nearest to each probe must own a face of the walls patch. (Session 11
-# found the full O-grid's probes one cell layer in: 4 radial cells of
+# nearest to each probe must own a face of the walls patch. (An earlier O-grid
+# put the full mode's probes one cell layer in: 4 radial cells of
 # 6.9 mm, the probe at 7.5 mm from the wall.) A few seconds per mesh.
 #   wallprobes.sh <scratch folder>
 set -euo pipefail

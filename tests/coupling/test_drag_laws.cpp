@@ -17,7 +17,7 @@ using namespace bedflow::coupling;
 
 namespace {
 const DragLawRegistry& laws() { return DragLawRegistry::builtIn(); }
-constexpr double mu = 1.8e-5, rho = 1.2;  // air, spec section 2
+constexpr double mu = 1.8e-5, rho = 1.2;  // air, as in the study
 }
 
 TEST(DragLaws, DiluteCreepingLimitIsStokes)

@@ -5,7 +5,7 @@
 // (engineering -> true -> plastic up to uniform elongation) -> fitJohnsonCook.
 // References: published Johnson-Cook sets, G.R. Johnson & W.H. Cook (1983),
 // Proc. 7th Int. Symp. on Ballistics, Table 1 (4340 steel, OFHC copper), and
-// the study's SUS821L1 set (spec section 3). Tolerances are the bars:
+// the study's SUS821L1 set. Tolerances are the required bars:
 // A, B within 3 %, n within 5 %, C, m within 10 %.
 #include "MaterialTestHelpers.hpp"
 

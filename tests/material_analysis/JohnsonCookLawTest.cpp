@@ -11,7 +11,7 @@
 using namespace bedflow::material;
 
 namespace {
-// The study's SUS821L1 set (spec section 3), reference 293 K and 2.8e-4 1/s.
+// The study's SUS821L1 set, reference 293 K and 2.8e-4 1/s.
 const JohnsonCookParameters kStudy{609.0, 1008.5, 0.5787, 0.012822, 3.9};
 JohnsonCookReference studyReference(BelowReference rule = BelowReference::Clamp) {
     return {2.8e-4, 293.0, 1700.0, rule};

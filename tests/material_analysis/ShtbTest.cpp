@@ -1,6 +1,6 @@
 // SHTB: synth (forward model) -> reduceShtb, judged against the true law.
 //
-// Record: ShtbSynth with the study's rig (spec section 1; gauges at 1.5 m and
+// Record: ShtbSynth with the study's rig (gauges at 1.5 m and
 // 0.5 m on the input bar, 0.5 m on the output bar, so incident and reflected
 // pulses overlap at both input gauges: pulse 0.8 ms = 4 m, reflected arrives
 // 2 d/c = 0.6 ms and 0.2 ms after the incident), Rayleigh-Love dispersion,
@@ -9,7 +9,7 @@
 // Law: the study's Johnson-Cook set (A=609 MPa, B=1008.5 MPa, n=0.5787,
 // C=0.012822, m=3.9; epsdot0 = 2.8e-4 1/s, T0 = 293 K, Tm = 1700 K), 293 K.
 // Reference: the law's engineering stress at the reduced engineering strain
-// and the (smoothed) reduced strain rate. Tolerance: 2 % (the bar)
+// and the (smoothed) reduced strain rate. Tolerance: 2 % (the required bar)
 // in the plastic range, strain 0.03 to 0.02 below the largest strain.
 #include "MaterialTestHelpers.hpp"
 

@@ -4,7 +4,7 @@
 # 4340 steel, Johnson & Cook (1983): A=792 MPa, B=510 MPa, n=0.26, C=0.014,
 # m=1.03, Tm=1793 K; reference 294 K, 1 1/s. Curves: synth quasi-static
 # (isothermal, 2000 points, 1 % stress noise, seeds 1..12) at 1, 100, 3000 1/s
-# x 294, 500, 700, 900 K, reduced by `tensile`. Tolerances are the issue's:
+# x 294, 500, 700, 900 K, reduced by `tensile`. Tolerances are the required ones:
 # A, B 3 %; n 5 %; C, m 10 %. Checks the JSON shape of both models too.
 cli=$1
 work=$2

@@ -15,7 +15,7 @@ fi
 rm -f "$2"
 # pvpython's first X connection sometimes fails at random ("bad X server
 # connection", SIGABRT, in VTK's render window: a known ParaView-under-Xvfb
-# flake; session 11 saw it in 2 to 5 of 10 runs of a bare pvpython render
+# flake, seen in 2 to 5 of 10 runs of a bare pvpython render
 # on a loaded machine, also on a long-running Xvfb, never under strace, so
 # a race). Such a run is started again, at most 5 times. A check that
 # fails is not retried (its numbers would be the same).

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Mesh inputs and results of the orifice tutorials with gas (spec section 3).
+"""Mesh inputs and results of the orifice tutorials with gas.
 
   orifice.py setup MODE [H]    system/meshParameters, system/runParameters and
                                constant/triSurface/prism.stl for MODE
