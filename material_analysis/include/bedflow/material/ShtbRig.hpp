@@ -79,7 +79,7 @@ struct ShtbRig {
     Stations stations(const std::string& file) const;
 
     static ShtbRig read(const std::string& file);
-    //- The study's rig (spec section 1) with the gauge distances this tool assumes:
+    //- The study's rig with the gauge distances this tool assumes:
     //- 1.5 m and 0.5 m on the input bar, 0.5 m on the output bar.
     static ShtbRig study();
 };

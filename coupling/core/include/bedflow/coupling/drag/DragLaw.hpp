@@ -1,6 +1,6 @@
 // bedflow coupling core: fluid-particle drag laws.
 //
-// Convention (docs/coupling.md, spec section 1.2): a drag law gives the
+// Convention (docs/coupling.md): a drag law gives the
 // momentum exchange coefficient beta [kg/(m3 s)] such that a particle of
 // volume V_p feels
 //     F_drag = alpha_f * beta * V_p * (U_f - U_p)             [N]
