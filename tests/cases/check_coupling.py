@@ -5,8 +5,10 @@
       Every coupling step of demPimpleFoam's LOG reports the drag summed over
       the particles and the momentum source the gas equation took, built
       from the solver's own fields (rho sum_cells (Kd U - KdUp) V). They must
-      be equal and opposite to round-off: |drag + source| <= 1e-12 |drag|
-      + 1e-20 N, on every step.
+      be equal and opposite to the log's rounding: each value is printed
+      with 12 significant digits, so each carries up to 5e-12 of itself and
+      the sum up to 1e-11: |drag + source| <= 1e-11 |drag| + 1e-20 N, on
+      every step.
   check_coupling.py particleMomentum RUN
       One particle without contacts (the settling case in RUN): the change
       of its momentum between two samples of particle.dat (LIGGGHTS' own
@@ -38,12 +40,12 @@ def momentum(log):
         mag = max(abs(v) for v in drag)
         err = max(abs(a + b) for a, b in zip(drag, src))
         worst = max(worst, err / mag if mag > 0 else 0.0)
-        if err > 1e-12 * mag + 1e-20:
+        if err > 1e-11 * mag + 1e-20:
             sys.exit(f"momentum not conserved at coupling step {steps + 1}: drag {drag}, gas source {src}")
         steps += 1
     if steps == 0:
         sys.exit(f"check_coupling: no coupling report in {log}")
-    print(f"momentum: {steps} coupling steps, largest |drag + gas source| / |drag| = {worst:.2e} (tolerance 1e-12)")
+    print(f"momentum: {steps} coupling steps, largest |drag + gas source| / |drag| = {worst:.2e} (tolerance 1e-11, the log's rounding)")
 
 def particle_momentum(run):
     run = pathlib.Path(run)
