@@ -60,6 +60,15 @@ struct DemSession::Impl {
     bool setupNext = false;      //!< the next run needs LIGGGHTS' set-up
 };
 
+namespace {
+std::string shortNumber(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+}  // namespace
+
 DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
                        const std::string& logFile, const std::string& screenFile,
                        const std::string& group,
@@ -84,6 +93,25 @@ DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
         impl_->lmp->input->one(("variable " + name + " string " + value).c_str());
     }
     impl_->lmp->input->file(inputScript.c_str());
+    // demPimpleFoam advances the DEM: a run left in the script would put
+    // the particles ahead of the gas from the first step on
+    const LAMMPS_NS::Update* update = impl_->lmp->update;
+    // (LIGGGHTS sets first_update when a run initialises the integrator;
+    // reading a restart or data file does not)
+    if (update->first_update) {
+        throw std::runtime_error("the DEM input script " + inputScript
+            + " runs the DEM itself (a 'run' command): its clock stands at "
+            + shortNumber(update->get_cur_time()) + " s before the coupling starts,"
+            " and the particles would lead the gas. Remove the run: demPimpleFoam"
+            " advances the DEM");
+    }
+    // a fresh start must set its step: LIGGGHTS' default (1e-8 s in si
+    // units) would run silently (a restart keeps the restart file's step)
+    if (startTime < 0.0 && !update->timestep_set) {
+        throw std::runtime_error("the DEM input script " + inputScript
+            + " sets no 'timestep': LIGGGHTS would run its default of "
+            + shortNumber(update->dt) + " s. Set the DEM step with 'timestep'");
+    }
     if (impl_->lmp->group->find(group.c_str()) < 0) {
         throw std::runtime_error("the DEM input script " + inputScript
                                  + " defines no group '" + group + "' to couple");

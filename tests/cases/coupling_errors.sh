@@ -60,6 +60,8 @@ check missingGroup    's/inputScript "in.liggghts";/&\n    group fines;/' "defin
 check badMomentum     's/^momentumCoupling .*/momentumCoupling implicit;/' "Unknown momentumCoupling type implicit .*Valid types are: semiImplicit, explicit"
 check demScriptError  's/^timestep .*/&\nfix bogus all no_such_fix_style/' "LIGGGHTS stopped the run:" in.liggghts
 check unknownDemKey   's/inputScript "in.liggghts";/&\n    screen on;/' "Unknown key 'screen' in .*liggghts"
+check demScriptRuns   's/^fix             integrate all nve\/sphere/&\nrun 1000/' "the DEM input script .*in.liggghts runs the DEM itself (a 'run' command): its clock stands at 0.01 s before the coupling starts" in.liggghts
+check demNoTimestep   '/^timestep /d' "the DEM input script .*in.liggghts sets no 'timestep': LIGGGHTS would run its default of 1e-08 s" in.liggghts
 
 # Particles outside the mesh are counted and reported at every step, and the
 # run goes on (they feel no gas): a second particle above the column's top
