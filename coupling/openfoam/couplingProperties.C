@@ -115,16 +115,31 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     fixedBedSmoothingLength(0)
 {
     readAdvisor();
-    pressureGradient = getOrDefault<word>("pressureGradient", "faceFlux");
-    if (pressureGradient != "faceFlux" && pressureGradient != "cellCentred")
+    // A key that names one of two forms; an unknown one is a fatal IO error
+    // listing both (valid: what follows "Valid <noun> are: ")
+    auto readForm = [this]
+    (
+        const word& key, const word& def, const word& other,
+        const char* noun, const char* valid
+    ) -> word
     {
-        FatalIOErrorInFunction(*this)
-            << "Unknown pressureGradient " << pressureGradient << " in "
-            << name().c_str() << ". Valid types are: faceFlux (default: the"
-            << " face fluxes of the pressure equation, for orthogonal meshes),"
-            << " cellCentred (the cell gradient, for non-orthogonal meshes)"
-            << exit(FatalIOError);
-    }
+        const word value = getOrDefault<word>(key, def);
+        if (value != def && value != other)
+        {
+            FatalIOErrorInFunction(*this)
+                << "Unknown " << key << " " << value << " in "
+                << name().c_str() << ". Valid " << noun << " are: " << valid
+                << exit(FatalIOError);
+        }
+        return value;
+    };
+    pressureGradient = readForm
+    (
+        "pressureGradient", "faceFlux", "cellCentred", "types",
+        "faceFlux (default: the face fluxes of the pressure equation, for"
+        " orthogonal meshes), cellCentred (the cell gradient, for"
+        " non-orthogonal meshes)"
+    );
 
     if (!(rhoGas > 0))
     {
@@ -157,25 +172,18 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
           "liggghts", "smoothingLength", "momentumCoupling", "momentumForm",
           "gasMomentum", "advisor", "pressureGradient"})
     );
-    gasMomentum = getOrDefault<word>("gasMomentum", "convective");
-    if (gasMomentum != "conservative" && gasMomentum != "convective")
-    {
-        FatalIOErrorInFunction(*this)
-            << "Unknown gasMomentum " << gasMomentum << " in "
-            << name().c_str() << ". Valid forms are: convective (default,"
-            << " DPMFoam's: the continuity error times U subtracted),"
-            << " conservative (ddt(alpha_f U) + div(alpha_f phi U))"
-            << exit(FatalIOError);
-    }
-    momentumForm = getOrDefault<word>("momentumForm", "alphaGradP");
-    if (momentumForm != "alphaGradP" && momentumForm != "gradP")
-    {
-        FatalIOErrorInFunction(*this)
-            << "Unknown momentumForm " << momentumForm << " in "
-            << name().c_str() << ". Valid forms are: alphaGradP (default:"
-            << " -alpha_f grad p on the gas), gradP (-grad p on the gas)"
-            << exit(FatalIOError);
-    }
+    gasMomentum = readForm
+    (
+        "gasMomentum", "convective", "conservative", "forms",
+        "convective (default, DPMFoam's: the continuity error times U"
+        " subtracted), conservative (ddt(alpha_f U) + div(alpha_f phi U))"
+    );
+    momentumForm = readForm
+    (
+        "momentumForm", "alphaGradP", "gradP", "forms",
+        "alphaGradP (default: -alpha_f grad p on the gas), gradP (-grad p on"
+        " the gas)"
+    );
     dragLaw = get<word>("dragLaw");
     voidFraction = get<word>("voidFraction");
     alphaMin = get<scalar>("alphaMin");

@@ -43,6 +43,7 @@ else echo "FAIL bedLiftRefused:"; tail -n 15 "$c/log"; fails=$((fails+1)); fi
 check missingKey      '/^dragLaw/d' "Entry 'dragLaw' not found in dictionary .*couplingProperties"
 check badMomentumForm 's/^dragLaw .*/&\nmomentumForm alphaGradp;/' "Unknown momentumForm alphaGradp .*Valid forms are: alphaGradP .*gradP"
 check badPressureGradient 's/^dragLaw .*/&\npressureGradient cellCentered;/' "Unknown pressureGradient cellCentered .*Valid types are: faceFlux .*cellCentred"
+check badGasMomentum  's/^dragLaw .*/&\ngasMomentum conservativ;/' "Unknown gasMomentum conservativ .*Valid forms are: convective .*conservative"
 check badAdvisorAction 's/^dragLaw .*/&\nadvisor { bedLift stop; }/' "Unknown advisor action 'stop' for bedLift .*Valid actions are: refuse, warn, off"
 check unknownAdvisorKey 's/^dragLaw .*/&\nadvisor { lift warn; }/' "Unknown key 'lift' in .*advisor. Allowed keys are: responseTime, cellSize, courant, bedLift"
 # Coupled (LIGGGHTS) settings, on a short settling run
