@@ -1,3 +1,4 @@
+#include "noRestrict.H"   // first: see the header
 #include "couplingProperties.H"
 
 #include "bedflow/coupling/drag/DragLaw.hpp"

@@ -1,3 +1,4 @@
+#include "noRestrict.H"   // first: see the header
 #include "demCoupling.H"
 #include "cellWalk.H"
 

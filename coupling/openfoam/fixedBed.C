@@ -1,3 +1,4 @@
+#include "noRestrict.H"   // first: see the header
 #include "fixedBed.H"
 #include "cellWalk.H"
 

@@ -12,12 +12,10 @@
 // at the start of the step, which the particles' forces then use as well.
 // The explicit forces enter as face fluxes (phiForces) so that pressure and
 // forces balance face by face.
-// This face-flux form (pressureGradient faceFlux, the default) diverges
-// within a few steps on non-orthogonal meshes: a box sheared by 6 degrees
-// blows up in 5 steps, where pimpleFoam runs. The culprit is the velocity
-// corrector's reconstruct of the pressure flux (the predictor's is
-// harmless). pressureGradient cellCentred corrects U with the cell
-// gradient alpha_f grad p instead and runs there; it loses the face-by-face
+// This face-flux form (pressureGradient faceFlux, the default) is DPMFoam's
+// and runs on non-orthogonal meshes (it needs noRestrict.H there).
+// pressureGradient cellCentred corrects U with the cell gradient
+// alpha_f grad p instead, as pimpleFoam does; it loses the face-by-face
 // balance of pressure and forces (docs/coupling.md).
 
 if (bed)

@@ -258,11 +258,16 @@ set_tests_properties(case.orifice.multiParticle.smoke PROPERTIES LABELS "case" T
 set_tests_properties(case.orifice.multiParticle.momentumExchange PROPERTIES LABELS "case"
     FIXTURES_REQUIRED orificeMultiParticleSmoke)
 
-# pressureGradient cellCentred on a non-orthogonal mesh (6 degrees): runs,
-# and agrees with OpenFOAM's pimpleFoam there (2e-3)
+# The two pressure-gradient forms on a non-orthogonal mesh (a duct sheared
+# by 5.7 degrees), 6 and 12 cells across: the difference from pimpleFoam
+# at least halves with the cell; faceFlux also equals DPMFoam with an
+# empty cloud (1e-8)
 add_test(NAME case.coupling.nonOrthogonalCellCentred
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonorthogonal.sh ${CASE_WORK}/nonOrthogonal)
-set_tests_properties(case.coupling.nonOrthogonalCellCentred PROPERTIES LABELS "case" TIMEOUT 300)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonorthogonal.sh ${CASE_WORK}/nonOrthogonal cellCentred)
+set_tests_properties(case.coupling.nonOrthogonalCellCentred PROPERTIES LABELS "case" TIMEOUT 600 COST 20)
+add_test(NAME case.coupling.nonOrthogonalFaceFlux
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nonorthogonal.sh ${CASE_WORK}/nonOrthogonalFaceFlux faceFlux)
+set_tests_properties(case.coupling.nonOrthogonalFaceFlux PROPERTIES LABELS "case" TIMEOUT 600 COST 30)
 
 # Long tier (./Alltest --long): the settling validation's full variant
 # (0.596 mm at d/dx 0.3, Gidaspow, explicit coupling; all judged), and the mutation check:
