@@ -137,9 +137,8 @@ Foam::bedflow::couplingProperties::couplingProperties(const fvMesh& mesh)
     pressureGradient = readForm
     (
         "pressureGradient", "faceFlux", "cellCentred", "types",
-        "faceFlux (default: the face fluxes of the pressure equation, for"
-        " orthogonal meshes), cellCentred (the cell gradient, for"
-        " non-orthogonal meshes)"
+        "faceFlux (default, DPMFoam's: the face fluxes of the pressure"
+        " equation), cellCentred (pimpleFoam's cell gradient)"
     );
 
     if (!(rhoGas > 0))

@@ -58,10 +58,8 @@ Description
                                     // the gas velocity corrected with the
                                     // pressure equation's face fluxes, which
                                     // balance pressure and forces face by
-                                    // face; diverges on non-orthogonal
-                                    // meshes) | cellCentred (pimpleFoam's
-                                    // cell gradient; for non-orthogonal
-                                    // meshes); docs/coupling.md
+                                    // face) | cellCentred (pimpleFoam's
+                                    // cell gradient); docs/coupling.md
     advisor                         // optional: what each check does when it
     {                               // fails: refuse | warn | off
         responseTime refuse;        // CFD step > particle response time

@@ -8,6 +8,11 @@
                                      setup.env; prints what differs from the study
   packedbed.py walls                 walls.stl, the DEM walls: the mesh's walls patch,
                                      its coplanar faces merged
+  packedbed.py taps                  the pressure sampling at the taps for this mesh:
+                                     system/topoSetDict.taps (one cellZone per cell
+                                     layer next to a tap), system/tapSampling
+                                     (controlDict's probes and layer means) and
+                                     TAP_LAYERS in setup.env
   packedbed.py bed                   constant/bed.csv and bed.data (LIGGGHTS
                                      read_data) from bed.dump; porosity
                                      report constant/porosity.csv
@@ -285,9 +290,9 @@ def box_mesh(zTop, n):
     return HEADER.format(obj="blockMeshDict") + f"""
 // A box of {n} x {n} x {nz} cubic cells around the column; topoSet and
 // subsetMesh then keep the cells whose centre lies inside the diffuser cone
-// or the column (topoSetDict): a stair-stepped, orthogonal mesh. (An O-grid,
-// ../packedbed.py block_mesh, is what this case should use; it needs
-// pressureGradient cellCentred and a smoothed fixed bed, see docs/packed-bed.md.)
+// or the column (topoSetDict): a stair-stepped, orthogonal mesh. (The
+// default O-grid, ../packedbed.py block_mesh, follows the cone and column
+// and needs a smoothed fixed bed, see docs/packed-bed.md.)
 vertices
 (
 {chr(10).join(f"    ({x:.9g} {y:.9g} {z:.9g})" for x, y, z in v)}
@@ -418,9 +423,18 @@ def setup(case, mode, mesh="ogrid", rotation="on"):
           f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
+    # the tap sampling needs the final mesh (packedbed.py taps, after blockMesh);
+    # a resumed run keeps its mesh, so its sampling too
+    resuming = bool(os.environ.get("BEDFLOW_RESUME_FROM"))
+    if not resuming:
+        (here / "system" / "tapSampling").write_text("// written by ../packedbed.py taps once the mesh is made\n")
     (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx, m["bedSmoothing"]))
     env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
+    if resuming and (here / "setup.env").is_file():
+        kept = read_env(here).get("TAP_LAYERS")
+        if kept:
+            env["TAP_LAYERS"] = kept
     (here / "setup.env").write_text("".join(f'{k}="{val}"\n' for k, val in env.items()))
     print(f"=== {case} ({mode} mode): what differs from the study ===")
     if stretch:
@@ -454,7 +468,7 @@ def setup(case, mode, mesh="ogrid", rotation="on"):
     if mesh == "ogrid":
         print(f"- CFD: O-grid of the cone and column (study: a polar grid 150 x 12 x 42), deltaT {m['cfdDt']:g} s"
               f" (deck: 1e-4); fixed bed: voidFraction spread, smoothed over {1000 * m['bedSmoothing']:g} mm,")
-        print("  pressureGradient cellCentred (constant/meshCoupling); BEDFLOW_MESH=stepped: a stair-stepped mesh")
+        print("  (constant/meshCoupling); BEDFLOW_MESH=stepped: a stair-stepped mesh")
     else:
         print(f"- CFD: stair-stepped Cartesian mesh, cubic cells of {dxMesh * 1000:.2f} mm ({m['nBox']} across the column, "
               f"{nzMesh} layers; study: polar 150 x 12 x 42), deltaT {m['cfdDt']:g} s (deck: 1e-4).")
@@ -477,8 +491,7 @@ def mesh_coupling(mesh, dx, bedSmoothing):
     if mesh == "ogrid":
         return head + (
             "voidFraction    divided;    // the fines: 48 points over the smoothing sphere\n"
-            "pressureGradient cellCentred;   // the O-grid's cells are not orthogonal: faceFlux diverges\n"
-            "                                // there (docs/coupling.md)\n"
+            "pressureGradient faceFlux;  // the default, as on every mesh (cellCentred: pimpleFoam's)\n"
             "fixedBed\n{\n"
             "    voidFraction    spread;     // beads over the cells they overlap (computed once): the\n"
             "                                // cone's cells are smaller than the 12 mm diffuser beads\n"
@@ -529,6 +542,108 @@ def patch_faces(mesh, patch):
     block = btext[i:btext.index("}", i)]
     get = lambda key: int(block.split(key)[1].split(";")[0])
     return get("startFace"), get("nFaces")
+
+
+def mesh_levels(mesh=None):
+    """The z of the gas mesh's horizontal point levels, i.e. its cell layers'
+    faces (both meshes are extruded along z in flat layers)."""
+    mesh = mesh or here / "constant" / "polyMesh"
+    return sorted({round(float(l.strip("()").split()[2]), 9) for l in read_foam_list(mesh / "points")})
+
+
+def tap_layers(levels, centres, taps):
+    """The cell layers next to each tap. levels: the z of the mesh's point
+    levels (its layers' faces); centres: the z of its cell centres. A
+    layer is the cells centred between two adjacent levels, at the mean
+    height of their centres (in the cone the cells are frustums, centred
+    above mid-height). For each tap: the two layers whose heights bracket
+    it, (z0, z1, height) each (the end layers where a tap lies beyond the
+    first or last). A tap's pressure is the linear interpolation between
+    the two layers' values: a cell value alone is the pressure up to half a
+    layer away from the tap (3.5 mm on the quick O-grid, 7 Pa of P2's 70)."""
+    layers = []
+    for z0, z1 in zip(levels, levels[1:]):
+        inside = [c for c in centres if z0 < c < z1]
+        if inside:
+            layers.append((z0, z1, sum(inside) / len(inside)))
+    if len(layers) < 2:
+        sys.exit(f"packedbed.py taps: the mesh has {len(layers)} cell layer(s); the taps need two")
+    pairs = []
+    for z in taps:
+        k = max(0, min(len(layers) - 2, sum(1 for l in layers if l[2] <= z) - 1))
+        pairs.append((layers[k], layers[k + 1]))
+    return pairs
+
+
+def taps_sampling():
+    """system/topoSetDict.taps, system/tapSampling and TAP_LAYERS in
+    setup.env for the mesh in constant/polyMesh (run after it is final)."""
+    env = read_env(here)
+    taps = [float(z) for z in env["TAPS"].split()]
+    cells = here / "0" / "C"
+    if not cells.is_file():
+        sys.exit("packedbed.py taps: no 0/C: run postProcess -func writeCellCentres -time 0 first")
+    centres = [float(l.strip("()").split()[2]) for l in read_foam_list(cells)]
+    pairs = tap_layers(mesh_levels(), centres, taps)
+    actions, fos, probes = [], [], []
+    for k, pair in enumerate(pairs):
+        for side, (z0, z1, zc) in zip(("lo", "hi"), pair):
+            name = f"tap{k}{side}"
+            actions.append(f"    {{ name {name}; type cellSet; action new; source boxToCell; "
+                           f"box (-1 -1 {z0:.9g}) (1 1 {z1:.9g}); }}")
+            actions.append(f"    {{ name {name}; type cellZoneSet; action new; source setToCellZone; set {name}; }}")
+            fos.append(f"tapLayer{k}{side} {{ $tapLayerMean; enabled true; name {name}; }}")
+            probes.append(f"        ($rWallProbe 0 {zc:.9g})   // tap {k} ({taps[k]:g}), layer {side}")
+    (here / "system" / "topoSetDict.taps").write_text(HEADER.format(obj="topoSetDict") + f"""
+// One cellZone per cell layer next to a pressure tap (written by
+// ../packedbed.py taps): the cells centred between the layer's two faces
+actions
+(
+{chr(10).join(actions)}
+);
+""")
+    (here / "system" / "tapSampling").write_text(f"""// The pressure at the taps (written by ../packedbed.py taps, included by
+// controlDict's functions). Each tap lies between the centres of two cell
+// layers; the wall probe and the mean of each of them are sampled, and
+// packedbed.py results interpolates them linearly to the tap's height.
+
+// Kinematic pressure in the wall's cell layer, at the layers' centres
+wallTaps
+{{
+    type            probes;
+    libs            ("libsampling.so");
+    writeControl    timeStep;
+    writeInterval   $sampleEvery;
+    fields          (p);
+    probeLocations
+    (
+{chr(10).join(probes)}
+    );
+}}
+
+// ... and averaged over each layer (its volume average: the layers are flat
+// and of one height, so this is the cross-section's area average)
+tapLayerMean
+{{
+    type            volFieldValue;
+    libs            ("libfieldFunctionObjects.so");
+    writeControl    timeStep;
+    writeInterval   $sampleEvery;
+    log             false;
+    writeFields     false;
+    regionType      cellZone;
+    operation       volAverage;
+    fields          (p);
+    enabled         false;      // a template for the ones below
+}}
+{chr(10).join(fos)}
+""")
+    text = (here / "setup.env").read_text().splitlines()
+    text = [l for l in text if not l.startswith("TAP_LAYERS=")]
+    text.append('TAP_LAYERS="' + " ".join(f"{a[2]:.9g} {b[2]:.9g}" for a, b in pairs) + '"')
+    (here / "setup.env").write_text("\n".join(text) + "\n")
+    print("taps: " + "; ".join(f"{z:g} between layers centred at {a[2]:.5g} and {b[2]:.5g}"
+                               for z, (a, b) in zip(taps, pairs)))
 
 
 def walls_stl(patch="walls", out="walls.stl"):
@@ -736,16 +851,23 @@ def results():
     for r in mb[1:]:
         out.append(f"{float(r[0]):.6g},{r[ci]},{r[cb]},{r[ce]},{int(r[cp]) - int(r[cb])}")
     (pp / "fines.csv").write_text("\n".join(out) + "\n")
-    # pressure: wall probes and cross-section means at the taps, Pa
+    # pressure at the taps, Pa: wall probes and cross-section means at the
+    # centres of the two cell layers around each tap, interpolated to it
     rho = RHO_GAS
+    layers = [float(z) for z in env["TAP_LAYERS"].split()]
+    weight = [(z - layers[2 * k]) / (layers[2 * k + 1] - layers[2 * k]) for k, z in enumerate(taps)]
+    at_tap = lambda v: [v[2 * k] + weight[k] * (v[2 * k + 1] - v[2 * k]) for k in range(len(taps))]
     probes = read_series(pp / "wallTaps", "p")
-    means = [read_series(pp / f"tap{k}", "surfaceFieldValue.dat") for k in range(4)]
+    means = [read_series(pp / f"tapLayer{k}{side}", "volFieldValue.dat") for k in range(4) for side in ("lo", "hi")]
     n = min(len(probes), *(len(m) for m in means))
     out = ["time,P1_wall,P2_wall,P3_wall,P1_mean,P2_mean,P3_mean"]
     for i in range(n):
         t = probes[i][0]
-        pw = probes[i][1:5]
-        pm = [means[k][i][1] for k in range(4)]
+        if any(abs(m[i][0] - t) > 1e-9 * max(t, 1e-3) for m in means):
+            sys.exit(f"packedbed.py results: the wall probes and the layer means were not sampled at the same "
+                     f"times (row {i}: {t:g} s)")
+        pw = at_tap(probes[i][1:9])
+        pm = at_tap([m[i][1] for m in means])
         out.append(f"{t:.6g}," + ",".join(f"{rho * (pw[k] - pw[k + 1]):.6g}" for k in range(3)) + "," +
                    ",".join(f"{rho * (pm[k] - pm[k + 1]):.6g}" for k in range(3)))
     (pp / "pressureDrop.csv").write_text("\n".join(out) + "\n")
@@ -1028,6 +1150,8 @@ if __name__ == "__main__":
         bed()
     elif cmd == "walls":
         walls_stl()
+    elif cmd == "taps":
+        taps_sampling()
     elif cmd == "results":
         results()
     elif cmd == "plots":
