@@ -89,6 +89,8 @@ Foam::bedflow::demCoupling::demCoupling
         }
         script = caseDir/props.demRestartScript;
         variables.emplace_back("restartFile", restart);
+        // the DEM's output fixes keep their earlier rows
+        variables.emplace_back("bedflowResume", "1");
         Info<< "demCoupling: resuming the DEM from " << restart << nl;
     }
     try

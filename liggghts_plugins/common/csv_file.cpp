@@ -67,10 +67,20 @@ std::string CsvFile::begin(bool resume, double before)
             }
         }
     }
-    file_ = std::fopen(path_.c_str(), "w");
-    if (!file_) return "cannot open '" + path_ + "' for writing: " + std::strerror(errno);
+    // the kept rows go to a new file that replaces the old one whole: an
+    // interrupted start loses nothing
+    const std::string fresh = path_ + ".new";
+    file_ = std::fopen(fresh.c_str(), "w");
+    if (!file_) return "cannot open '" + fresh + "' for writing: " + std::strerror(errno);
     line(header_);
     for (const std::string& row : kept) line(row);
+    if (std::rename(fresh.c_str(), path_.c_str()) != 0)
+    {
+        const std::string why = std::strerror(errno);
+        std::fclose(file_);
+        file_ = nullptr;
+        return "cannot replace '" + path_ + "' by '" + fresh + "': " + why;
+    }
     return "";
 }
 

@@ -1,6 +1,7 @@
 #include "fixes/fix_holdup.h"
 
 #include "common/argument_reader.h"
+#include "common/resumed_run.h"
 #include "measure/sphere_slice.h"
 
 #include "atom.h"
@@ -123,8 +124,8 @@ void FixHoldup::setup(int)
 {
     if (!csv_.begun())
     {
-        // a run resumed from a restart file continues its CSV file
-        const std::string problem = csv_.begin(recent_restart, update->get_cur_time());
+        // a resumed run keeps the earlier rows of its CSV file
+        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart, *input), update->get_cur_time());
         if (!problem.empty()) error->all(FLERR, ("fix bedflow/holdup (id " + std::string(id) + "): " + problem).c_str());
     }
     evaluate();

@@ -2,6 +2,7 @@
 
 #include "advisor/injection_source.h"
 #include "common/argument_reader.h"
+#include "common/resumed_run.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -97,8 +98,8 @@ void FixMassBalance::setup(int)
 {
     if (!csv_.begun())
     {
-        // a run resumed from a restart file continues its CSV file
-        const std::string problem = csv_.begin(recent_restart, update->get_cur_time());
+        // a resumed run keeps the earlier rows of its CSV file
+        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart, *input), update->get_cur_time());
         if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
     }
     evaluate();

@@ -9,6 +9,10 @@
 #   - fines.csv: the rows of both runs at the same times are equal (whole
 #     particles: injected, in the bed, escaped, present), and the resumed
 #     file has no row twice
+#   - every row before the resume point of every output table (fines.csv,
+#     holdUp.csv, pressureDrop.csv, and the DEM's holdup.raw.csv and
+#     massbalance.raw.csv) is the uninterrupted run's, byte for byte, and
+#     the blockage detector's clean-bed window is the same
 #   - holdUp.csv and the gas velocity field at 0.004 s agree within 1e-8
 #     (U relative to its largest value; fields in ASCII with 12 digits, the
 #     DEM restart binary). Measured 1.3e-12 on the O-grid (1 and 2 ranks)
@@ -63,6 +67,25 @@ diff = [t for t in common if any(fa[t][k] != fb[t][k] for k in ("injected", "inB
 if diff:
     failed.append(f"fines.csv differs at {len(diff)} of {len(common)} times, first t = {diff[0]:g}: "
                   f"{dict(fa[diff[0]])} / {dict(fb[diff[0]])}")
+# the rows before the resume point: the uninterrupted run's, byte for byte
+for name in ("fines.csv", "holdUp.csv", "pressureDrop.csv", "holdup.raw.csv", "massbalance.raw.csv"):
+    la = (work / "whole" / "postProcessing" / name).read_text().splitlines()
+    lb = (work / "split" / "postProcessing" / name).read_text().splitlines()
+    before = [l for l in la[1:] if float(l.split(",")[0]) < 0.002 - 1e-12]
+    kept = lb[1:1 + len(before)]
+    if not before:
+        failed.append(f"{name}: the uninterrupted run has no row before 0.002 s")
+    elif la[0] != lb[0] or kept != before:
+        bad = next((i for i, (x, y) in enumerate(zip(before, kept)) if x != y), min(len(before), len(kept)))
+        failed.append(f"{name}: the resumed run keeps {sum(1 for x, y in zip(before, kept) if x == y)} of the "
+                      f"{len(before)} rows before 0.002 s; first difference at row {bad + 1}: "
+                      f"'{before[bad] if bad < len(before) else '-'}' / '{kept[bad] if bad < len(kept) else '-'}'")
+def window(log):
+    m = re.search(r"clean bed \(t ([^)]*)\)", (work / log).read_text())
+    return m.group(1) if m else None
+wa, wb = window("log.whole"), window("split/log.second")
+if wa is None or wa != wb:
+    failed.append(f"the blockage detector's clean-bed window moved: {wa} (uninterrupted) / {wb} (resumed)")
 ha, hb = rows("whole", "holdUp.csv"), rows("split", "holdUp.csv")
 scale = max(max(abs(float(v)) for k, v in r.items() if k != "time") for r in ha.values()) or 1.0
 dh = max(abs(float(ha[t][k]) - float(hb[t][k])) for t in set(ha) & set(hb) for k in ha[t] if k != "time") / scale
