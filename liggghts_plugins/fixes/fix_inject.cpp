@@ -172,6 +172,23 @@ int FixInject::setmask()
 void FixInject::init()
 {
     if (!region_) error->all(FLERR, "fix bedflow/inject: region vanished");
+    // a feed region that does not reach into the simulation box would let
+    // nothing be created while the counters rose
+    const Region& r = *region_;
+    const double* lo = domain->boxlo;
+    const double* hi = domain->boxhi;
+    if (r.extent_xhi <= lo[0] || r.extent_xlo >= hi[0] || r.extent_yhi <= lo[1] || r.extent_ylo >= hi[1] ||
+        r.extent_zhi <= lo[2] || r.extent_zlo >= hi[2])
+    {
+        char text[512];
+        std::snprintf(text, sizeof text,
+                      "%s (id %s): the region '%s' (x %g..%g, y %g..%g, z %g..%g) lies outside the simulation box "
+                      "(x %g..%g, y %g..%g, z %g..%g): no particle could be created. Allowed: a region that "
+                      "reaches into the box",
+                      styleName, id, r.id, r.extent_xlo, r.extent_xhi, r.extent_ylo, r.extent_yhi, r.extent_zlo,
+                      r.extent_zhi, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]);
+        error->all(FLERR, text);
+    }
 }
 
 double FixInject::now() const
@@ -289,6 +306,7 @@ void FixInject::insert(long n)
 
     std::vector<double> placed;  // x, y, z, radius of this batch
     long inserted = 0;
+    long created = 0;  // on this rank
     for (int f = 0; f < modify->nfix; ++f)
         if (modify->fix[f]->create_attribute) modify->fix[f]->pre_set_arrays();
 
@@ -303,6 +321,11 @@ void FixInject::insert(long n)
             x[1] = r.extent_ylo + uniform() * (r.extent_yhi - r.extent_ylo);
             x[2] = r.extent_zlo + uniform() * (r.extent_zhi - r.extent_zlo);
             if (!region_->match(x)) continue;
+            // only inside the box does a rank own the position and create it
+            const double* blo = domain->boxlo;
+            const double* bhi = domain->boxhi;
+            if (x[0] < blo[0] || x[0] >= bhi[0] || x[1] < blo[1] || x[1] >= bhi[1] || x[2] < blo[2] || x[2] >= bhi[2])
+                continue;
             int clash = 0;
             for (std::size_t p = 0; p < placed.size() && !clash; p += 4)
             {
@@ -325,6 +348,7 @@ void FixInject::insert(long n)
         placed.insert(placed.end(), {x[0], x[1], x[2], radius});
         if (domain->is_in_subdomain(x))
         {
+            ++created;
             atom->avec->create_atom(type_, x);
             const int m = atom->nlocal - 1;
             atom->mask[m] = 1 | groupbit;
@@ -339,6 +363,16 @@ void FixInject::insert(long n)
                 if (modify->fix[f]->create_attribute) modify->fix[f]->set_arrays(m);
         }
         ++inserted;
+    }
+    // the counters count what was created, on some rank, exactly once
+    long createdAll = 0;
+    MPI_Allreduce(&created, &createdAll, 1, MPI_LONG, MPI_SUM, world);
+    if (createdAll != inserted)
+    {
+        char text[256];
+        std::snprintf(text, sizeof text, "%s (id %s): placed %ld particles but the ranks created %ld "
+                      "(a position no subdomain owns)", styleName, id, inserted, createdAll);
+        error->all(FLERR, text);
     }
     unplaced_ = n - inserted;
     for (long k = 0; k < inserted; ++k)

@@ -173,6 +173,10 @@ bedflow_bad_input(inject_negative_rate "region r block 0 0.001 0 0.001 0.004 0.0
   --var e=0.5 --expect "keyword 'count_rate' has value '-10'" --expect "allowed: a number > 0")
 bedflow_bad_input(inject_unknown_region "fix i fines bedflow/inject region nowhere"
   --var e=0.5 --expect "keyword 'region' has value 'nowhere'" --expect "allowed: the id of a defined region")
+# a feed region outside the box: refused (the counters used to rise while
+# nothing was created)
+bedflow_bad_input(inject_region_outside_box "region r block 0 0.001 0 0.001 0.05 0.06 units box\nfix i fines bedflow/inject region r type 1 density 1369 seed 3 count_rate 1000 diameters 1 0.0004 1 velocity 0 0 -1"
+  --var e=0.5 --expect "fix bedflow/inject (id i): the region 'r' (x 0..0.001, y 0..0.001, z 0.05..0.06) lies outside the simulation box")
 bedflow_bad_input(inject_flux_without_area "region r block 0 0.001 0 0.001 0.004 0.005 units box\nfix i fines bedflow/inject region r type 1 density 1369 seed 3 mass_flux 0.06 diameters 1 0.0004 1 velocity 0 0 -1"
   --var e=0.5 --expect "mass_flux needs keyword 'area'")
 bedflow_bad_input(sensors_planes_reversed "fix s fines bedflow/sensors upper 0.01 lower 0.02 file s.csv"
