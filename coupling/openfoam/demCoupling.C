@@ -417,6 +417,7 @@ void Foam::bedflow::demCoupling::receive()
     // and the two exchanges are skipped
     if (!returnReduce(anyPartial, orOp<bool>()))
     {
+        lastKernelMissed_ = 0;
         return;
     }
     exchange_->gather(partial, 1, kernelSumsLocal_);
@@ -429,6 +430,75 @@ void Foam::bedflow::demCoupling::receive()
             kernelWeight_[j] /= sum[k];
         }
     }
+
+    // A kernel with every point outside the mesh (a smoothing length larger
+    // than the distance to the walls) would leave its particle without drag
+    // and volume: it goes whole to the centre's cell (on the one rank that
+    // holds the centre), and such particles are counted and reported
+    label nMissed = 0;
+    label nHere = 0;
+    forAll(received_, k)
+    {
+        if (centres[k] >= 0)
+        {
+            ++nHere;
+            if (!(sum[k] > 0)) ++nMissed;
+        }
+    }
+    if (returnReduce(nMissed, sumOp<label>()) == 0)
+    {
+        lastKernelMissed_ = 0;
+        return;
+    }
+    labelList start(label(received_.size()) + 1);
+    DynamicList<label> cells(kernelCell_.size() + nMissed);
+    DynamicList<scalar> weights(kernelCell_.size() + nMissed);
+    forAll(received_, k)
+    {
+        start[k] = cells.size();
+        if (!(sum[k] > 0))
+        {
+            if (centres[k] >= 0)
+            {
+                cells.append(centres[k]);
+                weights.append(1);
+            }
+            continue;
+        }
+        for (label j = kernelStart_[k]; j < kernelStart_[k+1]; ++j)
+        {
+            cells.append(kernelCell_[j]);
+            weights.append(kernelWeight_[j]);
+        }
+    }
+    start.last() = cells.size();
+    kernelStart_.transfer(start);
+    kernelCell_.transfer(cells);
+    kernelWeight_.transfer(weights);
+
+    const label nMissedAll = returnReduce(nMissed, sumOp<label>());
+    const label nAll = returnReduce(nHere, sumOp<label>());
+    if (nMissedAll == nAll)
+    {
+        FatalErrorInFunction
+            << "At time " << mesh_.time().timeName() << " every one of the " << nAll
+            << " coupled particles has its whole smoothing kernel (radius"
+            << " max(particle radius, smoothingLength " << props_.smoothingLength
+            << " m)) outside the mesh: the coupling would act only through their"
+            << " centres' cells. Set a smoothingLength of 1-2 cells in "
+            << props_.name().c_str() << " (the last written time is the last"
+            << " good state)" << exit(FatalError);
+    }
+    if (nMissedAll != lastKernelMissed_)
+    {
+        Warning
+            << "demCoupling: at time " << mesh_.time().timeName() << " " << nMissedAll
+            << " of " << nAll << " particles have their whole smoothing kernel"
+            << " (smoothingLength " << props_.smoothingLength << " m) outside the"
+            << " mesh; their volume and drag go to their centre's cell"
+            << " (reported again when the number changes)" << endl;
+    }
+    lastKernelMissed_ = nMissedAll;
 }
 
 

@@ -87,6 +87,7 @@ class demCoupling
     //- Work space of the coupling step, kept from step to step so that a
     //  step allocates nothing once the particle count has settled
     labelList centres_;                      //!< cell of each received centre
+    label lastKernelMissed_ = 0;             //!< particles last reported with no kernel point in the mesh
     std::vector<double> radiusOverCell_;     //!< kernel radius / centre cell
     std::vector<double> kernelSums_;         //!< per received particle
     std::vector<double> kernelSumsLocal_;    //!< summed per local particle

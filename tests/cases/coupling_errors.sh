@@ -63,6 +63,9 @@ check demScriptError  's/^timestep .*/&\nfix bogus all no_such_fix_style/' "LIGG
 check unknownDemKey   's/inputScript "in.liggghts";/&\n    screen on;/' "Unknown key 'screen' in .*liggghts"
 check demScriptRuns   's/^fix             integrate all nve\/sphere/&\nrun 1000/' "the DEM input script .*in.liggghts runs the DEM itself (a 'run' command): its clock stands at 0.01 s before the coupling starts" in.liggghts
 check demNoTimestep   '/^timestep /d' "the DEM input script .*in.liggghts sets no 'timestep': LIGGGHTS would run its default of 1e-08 s" in.liggghts
+# a smoothing length that puts every kernel point of the one particle
+# outside the mesh: the coupling would be off, so the run stops
+check kernelOutside   's/^smoothingLength .*/smoothingLength 10;/' "every one of the 1 coupled particles has its whole smoothing kernel .*smoothingLength 10 m.* outside the mesh"
 
 # Particles outside the mesh are counted and reported at every step, and the
 # run goes on (they feel no gas): a second particle above the column's top
