@@ -206,6 +206,8 @@ bedflow_bad_input(holdupgrid_reversed_bounds "fix hg fines bedflow/holdupgrid gr
 
 # The driver's command line (-in -log -echo -var, -screen none)
 bedflow_lg_case(driver_command_line check_cli.py)
+# SIGINT part-way through a run: exit code 130, not 0
+bedflow_lg_case(driver_interrupt_exit_code check_interrupt.py)
 # Advisor default impact speed from the gas: the 0.388 mm fine's terminal speed
 # (Schiller-Naumann, 1.94 m/s in the spec; frozen bed beads are not counted)
 bedflow_bad_input(advisor_gas_terminal_speed "fix bedfix bed bedflow/frozen\nfix adv all bedflow/advisor gas 1.2 1.8e-5 expect 1 0.000388 1369"
