@@ -7,15 +7,35 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <system_error>
 #include <vector>
 
 namespace bedflow
 {
 
+namespace
+{
+// The files the CSV outputs of this process write (on every rank, so that
+// all refuse a second writer together)
+std::set<std::string>& filesInUse()
+{
+    static std::set<std::string> files;
+    return files;
+}
+
+std::string fileKey(const std::string& path)
+{
+    std::error_code ec;
+    const std::filesystem::path p = std::filesystem::absolute(path, ec);
+    return (ec ? std::filesystem::path(path) : p).lexically_normal().string();
+}
+}  // namespace
+
 CsvFile::~CsvFile()
 {
     if (file_) std::fclose(file_);
+    if (!key_.empty()) filesInUse().erase(key_);
 }
 
 std::string CsvFile::open(int rank, const std::string& path, const std::string& header)
@@ -29,6 +49,15 @@ std::string CsvFile::prepare(int rank, const std::string& path, const std::strin
     rank_ = rank;
     path_ = path;
     header_ = header;
+    const std::string key = fileKey(path);
+    if (key != key_)
+    {
+        if (filesInUse().count(key))
+            return "another output of this run already writes '" + path + "' (their rows would interleave)";
+        if (!key_.empty()) filesInUse().erase(key_);
+        filesInUse().insert(key);
+        key_ = key;
+    }
     if (rank != 0) return "";
     const std::filesystem::path p(path);
     if (p.has_parent_path())

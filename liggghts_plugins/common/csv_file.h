@@ -17,7 +17,8 @@ public:
     CsvFile& operator=(const CsvFile&) = delete;
 
     //- Opens `path` on rank 0 (creating its folder) and writes `header`;
-    //  returns an empty string, or why it failed.
+    //  returns an empty string, or why it failed (also when another CsvFile
+    //  of this process writes the same file).
     std::string open(int rank, const std::string& path, const std::string& header);
 
     //- Two steps, for a fix that may resume a run: prepare() checks that
@@ -40,6 +41,7 @@ private:
     bool begun_ = false;
     std::string path_;
     std::string header_;
+    std::string key_;  //!< path_ as registered among the files in use
 };
 
 //- A double in full precision for CSV output.

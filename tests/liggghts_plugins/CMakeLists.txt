@@ -179,6 +179,9 @@ bedflow_bad_input(inject_region_outside_box "region r block 0 0.001 0 0.001 0.05
   --var e=0.5 --expect "fix bedflow/inject (id i): the region 'r' (x 0..0.001, y 0..0.001, z 0.05..0.06) lies outside the simulation box")
 bedflow_bad_input(inject_flux_without_area "region r block 0 0.001 0 0.001 0.004 0.005 units box\nfix i fines bedflow/inject region r type 1 density 1369 seed 3 mass_flux 0.06 diameters 1 0.0004 1 velocity 0 0 -1"
   --var e=0.5 --expect "mass_flux needs keyword 'area'")
+# two outputs writing one file: refused (their rows used to interleave)
+bedflow_bad_input(two_outputs_one_file "fix s1 fines bedflow/sensors upper 0.02 lower 0.01 file s.csv\nfix s2 fines bedflow/sensors upper 0.005 lower 0.001 file ./s.csv"
+  --var e=0.5 --expect "fix bedflow/sensors (id s2): keyword 'file' has value './s.csv'" --expect "another output of this run already writes './s.csv'")
 bedflow_bad_input(sensors_planes_reversed "fix s fines bedflow/sensors upper 0.01 lower 0.02 file s.csv"
   --var e=0.5 --expect "fix bedflow/sensors (id s): keyword 'lower' has value '0.02'"
   --expect "allowed: a height below the upper plane")
