@@ -5,7 +5,8 @@
 # continues the fines' injection, the mass balance and the hold-up files
 # from LIGGGHTS' restart file). Checks, each can fail:
 #   - the resumed run read the restart file and started at 0.002; a resume
-#     in another mode is refused with a message that names both
+#     in another mode is refused with a message that names both; a new run
+#     (no --resume) over the stopped one is refused and deletes nothing
 #   - fines.csv: the rows of both runs at the same times are equal (whole
 #     particles: injected, in the bed, escaped, present), and the resumed
 #     file has no row twice
@@ -35,6 +36,15 @@ cp "$work/whole"/bed.smoke.dump "$work/whole"/bed.smoke.stamp "$work/split/"   #
 (
     cd "$work/split"
     BEDFLOW_END_TIME=0.002 ./Allrun --smoke "$@" > log.first
+    # a run that stopped before its end (the end moved past its last written
+    # time, as when it was interrupted) is not deleted by a new run
+    sed -i 's/^endTime .*/endTime         0.004;/' system/runParameters
+    if ./Allrun --smoke "$@" > log.refused 2>&1; then
+        echo "FAIL: a new run deleted the stopped, resumable run"; exit 1
+    fi
+    grep -q "holds a run that stopped at t = 0.002 before its end 0.004 and can be resumed" log.refused \
+        || { echo "FAIL: unclear refusal:"; cat log.refused; exit 1; }
+    [ -d 0.002 ] && [ -f restart/liggghts.0.002 ] || { echo "FAIL: the refused run deleted files"; exit 1; }
     BEDFLOW_END_TIME=0.004 ./Allrun --smoke --resume "$@" > log.second
     grep -q "Reusing the poured bed" log.first
     grep -q "^Resuming from t = 0.002" log.second
