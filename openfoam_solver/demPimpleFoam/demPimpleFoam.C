@@ -69,6 +69,9 @@ int main(int argc, char *argv[])
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
+    const scalar firstDeltaT = runTime.deltaTValue();
+    word lastWrittenTime = runTime.timeName();
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -77,6 +80,7 @@ int main(int argc, char *argv[])
         #include "CourantNo.H"
         #include "adviseCourant.H"
         #include "setDeltaT.H"
+        #include "divergenceGuard.H"
 
         ++runTime;
 
@@ -124,6 +128,10 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        if (runTime.writeTime())
+        {
+            lastWrittenTime = runTime.timeName();
+        }
         if (dem)
         {
             dem->write();

@@ -69,6 +69,11 @@ foreach(np 2 4)
 endforeach()
 # A tutorial copied out of the tree and run without etc/bashrc stops at
 # once with a message instead of running on without its functions
+# A diverging gas solution (negative viscosity) stops with a message naming
+# the last written time, with adjustTimeStep and with a fixed step
+add_test(NAME case.badInput.divergingGas
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/divergence.sh ${CASE_WORK}/divergingGas)
+set_tests_properties(case.badInput.divergingGas PROPERTIES LABELS "case" TIMEOUT 1300)
 add_test(NAME case.badInput.runFunctionsMissing
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runfunctions_missing.sh ${CASE_WORK}/runFunctionsMissing)
 set_tests_properties(case.badInput.runFunctionsMissing PROPERTIES LABELS "case" TIMEOUT 120)
