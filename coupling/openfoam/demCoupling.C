@@ -678,8 +678,27 @@ void Foam::bedflow::demCoupling::updateDrag
         {
             af, mag(Ubar - Up), d, props_.rhoGas, s[2]/s[0]*props_.rhoGas
         };
-        Cp[i] = (gradPForm ? 1 : af)*drag_->beta(in)
-               *constant::mathematical::pi/6*d*d*d;
+        scalar beta = 0;
+        try
+        {
+            beta = drag_->beta(in);
+        }
+        catch (const std::exception& e)
+        {
+            // name the particle and the inputs, not only the law's words
+            FatalErrorInFunction
+                << "the drag law " << props_.dragLaw << " (dragLaw in "
+                << props_.name().c_str() << ") cannot be evaluated at time "
+                << mesh_.time().timeName() << " for DEM particle "
+                << label(local[i].tag) << " at (" << local[i].position[0] << ' '
+                << local[i].position[1] << ' ' << local[i].position[2]
+                << "): diameter " << d << " m, density " << local[i].density
+                << " kg/m3, alpha_f " << af << ", slip speed " << in.slipSpeed
+                << " m/s: " << e.what() << ". Check the particles' diameters and"
+                << " densities in the DEM script and the gas viscosity; the last"
+                << " written time is the last good state" << exit(FatalError);
+        }
+        Cp[i] = (gradPForm ? 1 : af)*beta*constant::mathematical::pi/6*d*d*d;
         // response time of the particle to the gas: m_p / C_p
         const scalar mp = local[i].density*constant::mathematical::pi/6*d*d*d;
         if (Cp[i] > 0)

@@ -66,6 +66,9 @@ check demNoTimestep   '/^timestep /d' "the DEM input script .*in.liggghts sets n
 # a smoothing length that puts every kernel point of the one particle
 # outside the mesh: the coupling would be off, so the run stops
 check kernelOutside   's/^smoothingLength .*/smoothingLength 10;/' "every one of the 1 coupled particles has its whole smoothing kernel .*smoothingLength 10 m.* outside the mesh"
+# bad physics the drag law cannot evaluate (a negative viscosity): a message
+# that names the law, the particle and its inputs, not an uncaught exception
+check negativeViscosity 's/^nu .*/nu              -1.5e-5;/' "the drag law SchillerNaumann (dragLaw in couplingProperties) cannot be evaluated at time 0 for DEM particle 1 .*Reynolds number must be > 0" constant/transportProperties
 
 # Particles outside the mesh are counted and reported at every step, and the
 # run goes on (they feel no gas): a second particle above the column's top
