@@ -12,6 +12,8 @@
 #include "modify.h"
 #include "update.h"
 
+#include <cstdio>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -150,7 +152,18 @@ void DemSession::run(long nSteps)
 
 void DemSession::writeRestart(const std::string& file)
 {
-    impl_->lmp->input->one(("write_restart " + file).c_str());
+    // written under another name and renamed when whole: a run stopped
+    // while writing leaves no restart file that looks usable
+    const std::string partial = file + ".partial";
+    impl_->lmp->input->one(("write_restart " + partial).c_str());
+    int rank = 0;
+    MPI_Comm_rank(impl_->comm, &rank);
+    int failed = 0;
+    if (rank == 0 && std::rename(partial.c_str(), file.c_str()) != 0) failed = 1;
+    MPI_Bcast(&failed, 1, MPI_INT, 0, impl_->comm);
+    if (failed) {
+        throw std::runtime_error("cannot rename the DEM restart file " + partial + " to " + file);
+    }
     impl_->setupNext = true;
 }
 

@@ -82,6 +82,12 @@ add_test(NAME case.packedBed.restart.np2
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/packedbed_restart.sh ${CASE_WORK}/packedBed/restart-np2 -np 2)
 set_tests_properties(case.packedBed.restart.np2 PROPERTIES LABELS "case;parallel" TIMEOUT 900)
 
+# SIGINT at three moments (possibly while a time is written) and --resume:
+# rows before each resume point byte for byte, later rows within 1e-8
+add_test(NAME case.packedBed.restart.interrupted
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/packedbed_interrupt.sh ${CASE_WORK}/packedBed/interrupted)
+set_tests_properties(case.packedBed.restart.interrupted PROPERTIES LABELS "case" TIMEOUT 900 COST 60)
+
 # ParaView (pvpython under Xvfb) on the finished case-2 smoke run: reads
 # holdUp, checks its integral against fines.csv and its per-area integrals
 # and holdUp.csv against the particles' VTK dump, saves a PNG

@@ -912,14 +912,20 @@ plot for [k=2:4] "{pp / 'pressureDrop.csv'}" using 1:k with lines lw 2 title col
 def read_series(folder, name):
     """The rows of an OpenFOAM function object's file `name` over all its
     start-time folders (a resumed run writes a new one from its start time):
-    each folder's rows before the next folder's start."""
+    each folder's rows up to the next folder's start, once per time."""
     starts = sorted((d for d in folder.iterdir() if (d / name).is_file()), key=lambda d: float(d.name))
     rows = []
     for k, d in enumerate(starts):
         part = read_of_table(d / name)
         if k + 1 < len(starts):
+            # up to and including the next start: a resumed run samples from
+            # its first step on, not at its start time (rows after it are an
+            # interrupted run's, written again by the next folder)
             t1 = float(starts[k + 1].name)
-            part = [r for r in part if r[0] < t1 - 1e-9 * max(t1, 1e-3)]
+            part = [r for r in part if r[0] <= t1 + 1e-9 * max(t1, 1e-3)]
+        if rows:
+            last = rows[-1][0]
+            part = [r for r in part if r[0] > last + 1e-9 * max(last, 1e-3)]
         rows += part
     return rows
 
