@@ -6,7 +6,9 @@
 # from LIGGGHTS' restart file). Checks, each can fail:
 #   - the resumed run read the restart file and started at 0.002; a resume
 #     in another mode is refused with a message that names both; a new run
-#     (no --resume) over the stopped one is refused and deletes nothing
+#     (no --resume) over the stopped one is refused and deletes nothing; a
+#     resume with an edited input is refused naming it, and with --force
+#     goes on and is recorded in postProcessing/provenance.txt
 #   - fines.csv: the rows of both runs at the same times are equal (whole
 #     particles: injected, in the bed, escaped, present), and the resumed
 #     file has no row twice
@@ -45,6 +47,14 @@ cp "$work/whole"/bed.smoke.dump "$work/whole"/bed.smoke.stamp "$work/split/"   #
     grep -q "holds a run that stopped at t = 0.002 before its end 0.004 and can be resumed" log.refused \
         || { echo "FAIL: unclear refusal:"; cat log.refused; exit 1; }
     [ -d 0.002 ] && [ -f restart/liggghts.0.002 ] || { echo "FAIL: the refused run deleted files"; exit 1; }
+    # a resume with an input edited since the set-up is refused, naming it
+    cp in.coupled in.coupled.orig && echo "# edited" >> in.coupled
+    if BEDFLOW_END_TIME=0.004 ./Allrun --smoke --resume "$@" > log.edited 2>&1; then
+        echo "FAIL: a resume with an edited in.coupled was not refused"; exit 1
+    fi
+    grep -q "inputs changed since the run was set up: in.coupled" log.edited \
+        || { echo "FAIL: unclear refusal:"; cat log.edited; exit 1; }
+    mv in.coupled.orig in.coupled
     BEDFLOW_END_TIME=0.004 ./Allrun --smoke --resume "$@" > log.second
     grep -q "Reusing the poured bed" log.first
     grep -q "^Resuming from t = 0.002" log.second
@@ -54,6 +64,15 @@ cp "$work/whole"/bed.smoke.dump "$work/whole"/bed.smoke.stamp "$work/split/"   #
         echo "FAIL: --resume in quick mode of a smoke run was not refused"; exit 1
     fi
     grep -q "is in smoke mode, not quick" log.wrongMode || { echo "FAIL: unclear refusal:"; cat log.wrongMode; exit 1; }
+    # ... and with --force it goes on and is recorded beside the outputs (in
+    # a copy: the comparison below needs the unforced run)
+    cp -r . ../forced && cd ../forced
+    echo "# edited" >> in.coupled
+    BEDFLOW_END_TIME=0.006 ./Allrun --smoke --resume --force "$@" > log.forced 2>&1 \
+        || { echo "FAIL: --resume --force was refused"; tail -5 log.forced; exit 1; }
+    grep -q "resumed from t = 0.004 with --force; changed inputs:" postProcessing/provenance.txt \
+        && grep -q "^  in.coupled: was [0-9a-f]\{64\}, now [0-9a-f]\{64\}$" postProcessing/provenance.txt \
+        || { echo "FAIL: the forced resume is not recorded:"; cat postProcessing/provenance.txt; exit 1; }
 )
 tolU=1e-8
 /usr/bin/python3 - "$work" "$tolU" <<'PY'
