@@ -6,6 +6,7 @@
 #include "registration/register_styles.h"
 
 #include "atom.h"
+#include "fix.h"
 #include "group.h"
 #include "input.h"
 #include "lammps.h"
@@ -227,6 +228,25 @@ void DemSession::command(const std::string& line)
 long DemSession::totalParticles() const
 {
     return static_cast<long>(impl_->lmp->group->count(impl_->lmp->group->find("all")));
+}
+
+std::pair<long, std::string> DemSession::coupledFrozen() const
+{
+    LAMMPS_NS::Modify* modify = impl_->lmp->modify;
+    LAMMPS_NS::Atom* atom = impl_->lmp->atom;
+    long local = 0;
+    std::string group;
+    for (int f = 0; f < modify->nfix; ++f) {
+        if (std::string(modify->fix[f]->style) != "bedflow/frozen") continue;
+        const int bit = modify->fix[f]->groupbit;
+        if (group.empty()) group = impl_->lmp->group->names[modify->fix[f]->igroup];
+        for (int i = 0; i < atom->nlocal; ++i) {
+            if ((atom->mask[i] & bit) && (atom->mask[i] & impl_->groupbit)) ++local;
+        }
+    }
+    long total = 0;
+    MPI_Allreduce(&local, &total, 1, MPI_LONG, MPI_SUM, impl_->comm);
+    return {total, group};
 }
 
 }  // namespace bedflow::coupling

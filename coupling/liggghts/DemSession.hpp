@@ -79,6 +79,10 @@ public:
     //- Total particle count over all ranks
     long totalParticles() const;
 
+    //- The coupled particles that are also in the group of a bedflow/frozen
+    //  fix, over all ranks, and the first such fix's group name
+    std::pair<long, std::string> coupledFrozen() const;
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;

@@ -181,6 +181,22 @@ Foam::fileName Foam::bedflow::demCoupling::restartFile(const word& timeName) con
 }
 
 
+void Foam::bedflow::demCoupling::checkBedNotCoupled() const
+{
+    const auto [n, group] = dem_->coupledFrozen();
+    if (n > 0)
+    {
+        FatalIOErrorInFunction(props_)
+            << "the coupled DEM group '" << props_.demGroup << "' holds " << label(n)
+            << " particles of the frozen bed (fix bedflow/frozen, group '"
+            << group.c_str() << "'), and the gas has the bed as fixedBed too:"
+            << " the bed would be counted twice (its volume and drag from"
+            << " both). Couple only the moving particles: liggghts { group"
+            << " fines; } in " << props_.name().c_str() << exit(FatalIOError);
+    }
+}
+
+
 void Foam::bedflow::demCoupling::write() const
 {
     if (mesh_.time().writeTime())

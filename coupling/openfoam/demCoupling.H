@@ -138,6 +138,10 @@ public:
     //  effect at the restart time came back with it
     bool restarted() const { return restarted_; }
 
+    //- Refuses a coupled group that holds particles of a frozen DEM bed
+    //  when the gas has the bed as a fixedBed already (counted twice)
+    void checkBedNotCoupled() const;
+
     //- The DEM restart file of a write time: <case>/restart/liggghts.<time>
     fileName restartFile(const word& timeName) const;
 

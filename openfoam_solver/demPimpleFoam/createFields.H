@@ -100,6 +100,10 @@ std::unique_ptr<Foam::bedflow::demCoupling> dem;
 if (coupling.particles == "liggghts")
 {
     dem.reset(new Foam::bedflow::demCoupling(mesh, coupling));
+    if (bed)
+    {
+        dem->checkBedNotCoupled();
+    }
     dem->receive();   // the initial particles' void fraction
 }
 

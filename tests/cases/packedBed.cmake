@@ -99,6 +99,14 @@ add_test(NAME case.paraview.packedBed
 set_tests_properties(case.paraview.packedBed PROPERTIES LABELS "case;paraview" TIMEOUT 300
                      SKIP_RETURN_CODE 77 FIXTURES_REQUIRED packedBed_case2_smoke)
 
+# A coupled DEM group holding the frozen bed, which the gas has as fixedBed
+# too, is refused at start-up (the bed counted twice)
+add_test(NAME case.packedBed.badInput.bedCoupledTwice
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/bed_coupled_twice.sh
+                 ${CASE_WORK}/packedBed/case2-smoke ${CASE_WORK}/packedBed/bedCoupledTwice)
+set_tests_properties(case.packedBed.badInput.bedCoupledTwice PROPERTIES LABELS "case" TIMEOUT 300
+                     FIXTURES_REQUIRED packedBed_case2_smoke)
+
 # The blockage detector on simulations of one scene at d_p/D_p = 0.2 (must
 # block) and 0.06 (must pass): tutorials/packedBed/blockage checks both
 # verdicts itself. About 2 minutes.
