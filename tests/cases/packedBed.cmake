@@ -159,6 +159,9 @@ foreach(c case1 case2 case3)
     set_tests_properties(case.packedBed.${c}.quick PROPERTIES LABELS "${labels}" TIMEOUT 3600
                          FIXTURES_SETUP packedBed_${c}_quick)
 endforeach()
+# case 1's pour (114854 alumina beads) takes 26 min alone and its whole quick
+# run about 35; beside other jobs on the 2 cores it passed an hour
+set_tests_properties(case.packedBed.case1.quick PROPERTIES TIMEOUT 7200)
 # ParaView on the finished case-2 quick run (1202 fines spread over the
 # areas, where the smoke run's 14 sit in area 1): the same checks
 add_test(NAME case.paraview.packedBed.quick
