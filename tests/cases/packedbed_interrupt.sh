@@ -1,10 +1,13 @@
 #!/bin/bash
 # A packed-bed run stopped by SIGINT and resumed loses nothing: case 2 in
 # smoke mode to 0.015 s (written every 0.003 s) in one go, and three copies
-# each interrupted with SIGINT (to the whole Allrun process group) as soon
-# as the folder of time 0.006, 0.009 or 0.012 appears (so possibly while
-# that time is being written: the resume then starts from the time before),
-# then resumed with ./Allrun --resume to 0.015 s. For each resumed run,
+# each interrupted with SIGINT (to the whole Allrun process group) 0.05 s
+# after time 0.006, 0.009 or 0.012 is written whole (its DEM restart file,
+# written last, is in place: the samples of that time follow within the
+# next step); in the second the
+# newest time's DEM restart file is then removed, as if the run had stopped
+# while writing it (the resume must start from the time before). Each is
+# resumed with ./Allrun --resume to 0.015 s. For each resumed run,
 # every output table (fines.csv, holdUp.csv, pressureDrop.csv,
 # holdup.raw.csv, massbalance.raw.csv):
 #   - has the uninterrupted run's header and its rows before the resume
@@ -36,14 +39,24 @@ for at in 0.006 0.009 0.012; do
         pid=$!
         set +m
         for _ in $(seq 1 1200); do
-            [ -d "$at" ] && break
+            [ -f "restart/liggghts.$at" ] && break
             kill -0 "$pid" 2>/dev/null || break
             sleep 0.05
         done
-        [ -d "$at" ] || { echo "FAIL: time $at never appeared"; tail -5 log.first; exit 1; }
+        [ -f "restart/liggghts.$at" ] || { echo "FAIL: time $at was never written"; tail -5 log.first; exit 1; }
+        # a few steps on, past the sampling of that time (a signal in the
+        # instant between a written time and its samples is not covered:
+        # OpenFOAM samples a time at the start of the next step)
+        sleep 0.05
         kill -INT -- "-$pid" 2>/dev/null || true
         wait "$pid" && { echo "FAIL: the run interrupted at $at exited 0"; exit 1; }
         [ -d "$end" ] && { echo "FAIL: the run interrupted at $at reached its end: the signal came too late"; exit 1; }
+        if [ "$at" = 0.009 ]; then
+            # as if stopped while writing its newest time: that time's DEM
+            # restart file missing, so the resume must start from the one before
+            newest=$(ls -d [0-9]* | grep -E '^[0-9.]+$' | sort -g | tail -1)
+            rm -f "restart/liggghts.$newest"
+        fi
         BEDFLOW_END_TIME=$end ./Allrun --smoke --resume > log.second 2>&1 \
             || { echo "FAIL: the resume after $at failed"; tail -20 log.second; exit 1; }
         sed -n 's/^Resuming from t = \([^ ]*\) .*/\1/p' log.second > resumedFrom
