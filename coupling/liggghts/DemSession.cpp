@@ -13,8 +13,6 @@
 #include "modify.h"
 #include "update.h"
 
-#include <cstdio>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

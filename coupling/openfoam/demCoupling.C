@@ -461,7 +461,8 @@ void Foam::bedflow::demCoupling::receive()
             if (!(sum[k] > 0)) ++nMissed;
         }
     }
-    if (returnReduce(nMissed, sumOp<label>()) == 0)
+    const label nMissedAll = returnReduce(nMissed, sumOp<label>());
+    if (nMissedAll == 0)
     {
         lastKernelMissed_ = 0;
         return;
@@ -492,7 +493,6 @@ void Foam::bedflow::demCoupling::receive()
     kernelCell_.transfer(cells);
     kernelWeight_.transfer(weights);
 
-    const label nMissedAll = returnReduce(nMissed, sumOp<label>());
     const label nAll = returnReduce(nHere, sumOp<label>());
     if (nMissedAll == nAll)
     {

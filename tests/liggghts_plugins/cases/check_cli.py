@@ -5,20 +5,13 @@ write its log where -log says, echo the input there (-echo log) and use the
 -var values (the logged pair style shows tension off).
 usage: check_cli.py EXE SCRATCH"""
 import os
-import shutil
 import subprocess
 import sys
 
 import demcase
 
-exe, scratch = os.path.abspath(sys.argv[1]), sys.argv[2]
-shutil.rmtree(scratch, ignore_errors=True)
-os.makedirs(scratch)
-for name in ("impact.in", "model_voigt.in", "partner_wall.in", "wall_voigt.in"):
-    shutil.copy(os.path.join(demcase.HERE, name), scratch)
-cmd = [exe, "-in", "impact.in", "-screen", "none", "-log", "my.log", "-echo", "log",
-       "-var", "K", "100", "-var", "e", "0.5", "-var", "tension", "off", "-var", "dt", "1e-5",
-       "-var", "partner", "wall", "-var", "steps", "50", "-var", "model", "voigt", "-var", "gamman", "0"]
+exe, scratch = sys.argv[1], sys.argv[2]
+cmd = demcase.impact_command(exe, scratch, "my.log", "1e-5", 50, extra=("-echo", "log"))
 proc = subprocess.run(cmd, cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
 log = open(os.path.join(scratch, "my.log"), encoding="utf-8", errors="replace").read() \
     if os.path.exists(os.path.join(scratch, "my.log")) else ""

@@ -4,7 +4,6 @@ exit 0. The run: the impact case with enough steps to last several seconds;
 SIGINT once its log shows the run has started.
 usage: check_interrupt.py EXE SCRATCH"""
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -12,14 +11,8 @@ import time
 
 import demcase
 
-exe, scratch = os.path.abspath(sys.argv[1]), sys.argv[2]
-shutil.rmtree(scratch, ignore_errors=True)
-os.makedirs(scratch)
-for name in ("impact.in", "model_voigt.in", "partner_wall.in", "wall_voigt.in"):
-    shutil.copy(os.path.join(demcase.HERE, name), scratch)
-cmd = [exe, "-in", "impact.in", "-screen", "none", "-log", "run.log",
-       "-var", "K", "100", "-var", "e", "0.5", "-var", "tension", "off", "-var", "dt", "1e-9",
-       "-var", "partner", "wall", "-var", "steps", "200000000", "-var", "model", "voigt", "-var", "gamman", "0"]
+exe, scratch = sys.argv[1], sys.argv[2]
+cmd = demcase.impact_command(exe, scratch, "run.log", "1e-9", 200000000)
 proc = subprocess.Popen(cmd, cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
 log = os.path.join(scratch, "run.log")
 started = False

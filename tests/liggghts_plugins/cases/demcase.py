@@ -42,6 +42,21 @@ def run_liggghts(exe, scratch, script, variables, nprocs=1, expect_failure=False
     return output
 
 
+def impact_command(exe, scratch, log, dt, steps, extra=()):
+    """A fresh `scratch` holding the impact case's files, and the command
+    line of liggghts-bedflow running it (voigt, K 100 N/m, e 0.5, no
+    tension, against a wall) for `steps` steps of `dt`, logging to `log`,
+    with the options `extra` before the variables."""
+    shutil.rmtree(scratch, ignore_errors=True)
+    os.makedirs(scratch)
+    for name in ("impact.in", "model_voigt.in", "partner_wall.in", "wall_voigt.in"):
+        shutil.copy(os.path.join(HERE, name), scratch)
+    return [os.path.abspath(exe), "-in", "impact.in", "-screen", "none", "-log", log, *extra,
+            "-var", "K", "100", "-var", "e", "0.5", "-var", "tension", "off", "-var", "dt", str(dt),
+            "-var", "partner", "wall", "-var", "steps", str(steps), "-var", "model", "voigt",
+            "-var", "gamman", "0"]
+
+
 def read_table(path):
     """Whitespace table with a title line starting with a name (fix print)."""
     rows = []
