@@ -425,13 +425,12 @@ def setup(case, mode, mesh="ogrid", rotation="on"):
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
     # the tap sampling needs the final mesh (packedbed.py taps, after blockMesh);
     # a resumed run keeps its mesh, so its sampling too
-    resuming = bool(os.environ.get("BEDFLOW_RESUME_FROM"))
-    if not resuming:
+    if not resumed:
         (here / "system" / "tapSampling").write_text("// written by ../packedbed.py taps once the mesh is made\n")
     (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx, m["bedSmoothing"]))
     env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
-    if resuming and (here / "setup.env").is_file():
+    if resumed and (here / "setup.env").is_file():
         kept = read_env(here).get("TAP_LAYERS")
         if kept:
             env["TAP_LAYERS"] = kept
