@@ -17,6 +17,7 @@ target_link_libraries(bedflow_coupling PUBLIC MPI::MPI_CXX)
 add_library(bedflow_liggghts_coupling SHARED
     liggghts/DemSession.cpp
     liggghts/FixCouplingForce.cpp
+    ${PROJECT_SOURCE_DIR}/liggghts_plugins/common/flush_on_abort.cpp
 )
 target_include_directories(bedflow_liggghts_coupling PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/liggghts>)

@@ -46,8 +46,10 @@ add_library(bedflow_liggghts SHARED
   advisor/contact_law_listener.cpp
   common/argument_reader.cpp
   common/csv_file.cpp
+  common/flush_on_abort.cpp
   contact/normal_model_voigt.cpp
   contact/rolling_model_contact_circle.cpp
+  contact/static_partner_contact.cpp
   fixes/fix_advisor.cpp
   fixes/fix_contact_force.cpp
   fixes/fix_frozen.cpp
@@ -56,6 +58,7 @@ add_library(bedflow_liggghts SHARED
   fixes/fix_inject.cpp
   fixes/fix_mass_balance.cpp
   fixes/fix_sensor_planes.cpp
+  fixes/fix_static_bed.cpp
   registration/liggghts_private_access.cpp
   registration/style_table.cpp
 )

@@ -47,8 +47,10 @@ public:
         }
         else
         {
-            const double* wi = atom->omega[sidata.i];
-            const double* wj = atom->omega[sidata.j];
+            // the pair's own copies (a static partner of bedflow/staticbed
+            // is no atom: its omega_j is zero)
+            const double* wi = sidata.omega_i;
+            const double* wj = sidata.omega_j;
             w[0] = wi[0] - wj[0];
             w[1] = wi[1] - wj[1];
             w[2] = wi[2] - wj[2];

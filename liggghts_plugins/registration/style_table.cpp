@@ -12,6 +12,7 @@
 
 #include "contact/normal_model_voigt.h"
 #include "contact/rolling_model_contact_circle.h"
+#include "contact/static_partner_contact_model.h"
 #include "fixes/fix_advisor.h"
 #include "fixes/fix_contact_force.h"
 #include "fixes/fix_frozen.h"
@@ -20,6 +21,7 @@
 #include "fixes/fix_inject.h"
 #include "fixes/fix_mass_balance.h"
 #include "fixes/fix_sensor_planes.h"
+#include "fixes/fix_static_bed.h"
 
 #include "comm.h"
 #include "error.h"
@@ -94,6 +96,7 @@ void addGranular(LAMMPS*, const StyleRow&)
 {
     PairStyles::Factory::instance().addStyle("gran", Style::HASHCODE, &createPair<Style>);
     Walls::Factory::instance().addStyle("gran", Style::HASHCODE, &createWall<Style>);
+    addStaticPartnerContact(Style::HASHCODE, &createStaticPartnerContactModel<Style>);
 }
 
 template<class FixType>
@@ -132,6 +135,7 @@ const StyleRow styleTable[] = {
     {StyleFamily::Fix, "bedflow/sensors", &addFix<FixSensorPlanes>, 0},
     {StyleFamily::Fix, "bedflow/contactforce", &addFix<FixContactForce>, 0},
     {StyleFamily::Fix, "bedflow/holdupgrid", &addFix<FixHoldupGrid>, 0},
+    {StyleFamily::Fix, "bedflow/staticbed", &addFix<FixStaticBed>, 0},
 };
 
 //- Normal models of the table (the ones whose unregistered combinations we refuse).

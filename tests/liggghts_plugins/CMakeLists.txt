@@ -218,6 +218,10 @@ bedflow_bad_input(advisor_gas_terminal_speed "fix bedfix bed bedflow/frozen\nfix
 bedflow_bad_input(advisor_gas_missing_viscosity "fix adv all bedflow/advisor gas 1.2"
   --var e=0.5 --expect "keyword 'gas (viscosity)' needs a value (missing)")
 
+# The static bed (beads outside the atoms) moves a fine dropped through it
+# as the frozen-atom bed does: within 1e-9 m over five contacts, also with
+# rolling resistance and on 2 ranks
+bedflow_lg_case(static_bed_same_trajectory check_static_bed.py PARALLEL)
 # Frozen-frozen pairs stay out of the neighbour lists (and in with exclude_pairs no)
 bedflow_lg_case(frozen_pairs_excluded check_frozen_pairs.py)
 # ... and frozen atoms out of the mesh walls' neighbour lists
@@ -235,6 +239,27 @@ bedflow_bad_input(advisor_passes_tension_contact "fix bedfix bed bedflow/frozen\
   --var e=0.5 --var dt=4.8e-7 --must-run --expect "21.7" --forbid "REFUSED")
 bedflow_lg_case(sensor_planes_free_fall_2ranks check_sensors.py PARALLEL ARGS 2)
 
+# A rank-local LIGGGHTS error (Error::one, then MPI_Abort) reaches a piped
+# screen: stdio is flushed before the abort (without it the message was lost)
+bedflow_bad_input(error_one_reaches_pipe "fix p all print 1 'x' file nodir/f.txt"
+  --var e=0.5 --expect "ERROR on proc 0: Cannot open fix print file nodir/f.txt")
+# bedflow/staticbed: its keywords, its bed file (each line checked, named
+# with its line number) and its contact model against the pair's
+set(sb_head "print '2 atoms' file b.data\nprint 'Atoms' append b.data")
+bedflow_bad_input(staticbed_unknown_keyword "fix sb fines bedflow/staticbed file b.data colour red model voigt tangential history"
+  --var e=0.5 --expect "fix bedflow/staticbed (id sb): unknown keyword 'colour'" --expect "file, max_contacts, model")
+bedflow_bad_input(staticbed_no_model "fix sb fines bedflow/staticbed file b.data"
+  --var e=0.5 --expect "fix bedflow/staticbed (id sb): keyword 'model' is required")
+bedflow_bad_input(staticbed_missing_file "fix sb fines bedflow/staticbed file nope.data model voigt tangential history"
+  --var e=0.5 --expect "bed file 'nope.data': cannot open file 'nope.data'")
+bedflow_bad_input(staticbed_bad_type "${sb_head}\nprint '1 1 0.002 7850 0 0 0.005' append b.data\nprint '2 7 0.002 7850 0 0 0.008' append b.data\nfix sb fines bedflow/staticbed file b.data model voigt tangential history"
+  --var e=0.5 --expect "bed file 'b.data': line 4: type 7 is not an atom type 1..2")
+bedflow_bad_input(staticbed_outside_box "${sb_head}\nprint '1 1 0.002 7850 0 0 0.005' append b.data\nprint '2 1 0.002 7850 0 0.02 0.008' append b.data\nfix sb fines bedflow/staticbed file b.data model voigt tangential history"
+  --var e=0.5 --expect "line 4: bead 2 at 0 0.02 0.008 lies outside the simulation box (y -0.01 to 0.01)")
+bedflow_bad_input(staticbed_short_file "${sb_head}\nprint '1 1 0.002 7850 0 0 0.005' append b.data\nfix sb fines bedflow/staticbed file b.data model voigt tangential history"
+  --var e=0.5 --expect "the header declares 2 atoms, the Atoms section holds 1")
+bedflow_bad_input(staticbed_other_model "${sb_head}\nprint '1 1 0.002 7850 0 0 0.005' append b.data\nprint '2 1 0.002 7850 0 0 0.008' append b.data\nfix sb fines bedflow/staticbed file b.data model voigt tangential no_history"
+  --var e=0.5 --expect "fix bedflow/staticbed (id sb): its contact model differs from the pair style's")
 # Every registered combination and setting runs (smoke: the fine falls onto the frozen sphere)
 bedflow_bad_input(runs_voigt_no_history "fix bedfix bed bedflow/frozen\nfix g all gravity 9.81 vector 0 0 -1\npair_style gran model voigt tangential no_history\npair_coeff * *"
   --var e=0.5 --must-run --expect "Loop time")
