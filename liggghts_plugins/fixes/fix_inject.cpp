@@ -1,5 +1,6 @@
 #include "fixes/fix_inject.h"
 
+#include "bed/static_obstacle.h"
 #include "common/argument_reader.h"
 
 #include "atom.h"
@@ -304,6 +305,11 @@ void FixInject::insert(long n)
             nearby.push_back(i);
     }
 
+    // beads that are not atoms (bedflow/staticbed) are obstacles too
+    std::vector<const StaticObstacle*> obstacles;
+    for (int f = 0; f < modify->nfix; ++f)
+        if (auto* o = dynamic_cast<const StaticObstacle*>(modify->fix[f])) obstacles.push_back(o);
+
     std::vector<double> placed;  // x, y, z, radius of this batch
     long inserted = 0;
     long created = 0;  // on this rank
@@ -340,6 +346,8 @@ void FixInject::insert(long n)
                 const double s = radius + atom->radius[nearby[q]];
                 clash = dx * dx + dy * dy + dz * dz < s * s;
             }
+            for (const StaticObstacle* o : obstacles)
+                clash = clash || o->overlaps(x, radius);
             int anyClash = 0;
             MPI_Allreduce(&clash, &anyClash, 1, MPI_INT, MPI_MAX, world);
             ok = !anyClash;

@@ -84,7 +84,12 @@ FixStaticBed::FixStaticBed(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
     // beads read once here (restart() compares a resumed run's record with them)
     const std::vector<StaticSphere> all = readBed();
     beadsInFile_ = static_cast<long>(all.size());
-    for (const StaticSphere& s : all) maxBeadRadius_ = std::max(maxBeadRadius_, s.radius);
+    for (const StaticSphere& s : all)
+    {
+        maxBeadRadius_ = std::max(maxBeadRadius_, s.radius);
+        minType_ = minType_ == 0 ? s.type : std::min(minType_, s.type);
+        maxType_ = std::max(maxType_, s.type);
+    }
 
     vector_flag = 1;
     size_vector = 3;
@@ -236,6 +241,8 @@ void FixStaticBed::init()
         error->all(FLERR, msg.c_str());
     }
     contact_->init();
+    // (held from here on: bedflow/inject may place particles before the first step)
+    holdLocalShare();
     history_ = static_cast<FixPropertyAtom*>(modify->find_fix_property(historyId_.c_str(), "property/atom", "vector",
                                                                       maxContacts_ * slotSize_, 0, style));
 }
@@ -419,6 +426,19 @@ void FixStaticBed::post_force(int)
             if (contact_->addContact(i, s, slot, updateHistory, f[i], torque[i])) ++contactsNow_;
         }
     }
+}
+
+bool FixStaticBed::overlaps(const double x[3], double radius) const
+{
+    bool hit = false;
+    const std::vector<StaticSphere>& beads = grid_.spheres();
+    grid_.near(x, radius + maxBeadRadius_, [&](std::size_t k) {
+        const StaticSphere& s = beads[k];
+        const double dx = x[0] - s.x[0], dy = x[1] - s.x[1], dz = x[2] - s.x[2];
+        const double r = radius + s.radius;
+        hit = hit || dx * dx + dy * dy + dz * dz < r * r;
+    });
+    return hit;
 }
 
 double FixStaticBed::compute_vector(int i)

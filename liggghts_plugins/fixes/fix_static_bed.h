@@ -32,6 +32,7 @@
 #include "fix.h"
 
 #include "bed/sphere_grid.h"
+#include "bed/static_obstacle.h"
 #include "contact/static_partner_contact.h"
 
 #include <cstdint>
@@ -48,7 +49,7 @@ class FixPropertyAtom;
 namespace bedflow
 {
 
-class FixStaticBed : public LAMMPS_NS::Fix
+class FixStaticBed : public LAMMPS_NS::Fix, public StaticObstacle
 {
 public:
     FixStaticBed(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
@@ -64,6 +65,10 @@ public:
     double compute_vector(int i) override;
     void write_restart(FILE* fp) override;
     void restart(char* buf) override;
+    //- The beads' types, for LIGGGHTS' check that the used types are 1..n
+    int min_type() override { return minType_; }
+    int max_type() override { return maxType_; }
+    bool overlaps(const double x[3], double radius) const override;
 
 private:
     //- Rank 0 reads the file, every rank gets all beads (then keeps its share).
@@ -85,6 +90,7 @@ private:
     long beadsInFile_ = 0;
     double checksum_ = 0.0;
     double maxBeadRadius_ = 0.0;
+    int minType_ = 0, maxType_ = 0;
     double reach_ = 0.0;         //- the share's halo around the subdomain [m]
     double heldFor_[6] = {0, 0, 0, 0, 0, 0};  //- subdomain the share was taken for
     bool held_ = false;

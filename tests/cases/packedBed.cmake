@@ -35,6 +35,14 @@ add_test(NAME case.packedBed.case2.steppedSmoke
 set_tests_properties(case.packedBed.case2.steppedSmoke PROPERTIES LABELS "case" TIMEOUT 900
                      FIXTURES_SETUP packedBed_case2-stepped-smoke)
 
+# Case 2's smoke with the static bed (BEDFLOW_BED=static): the fines end where
+# they end with the frozen-atom bed, and the counts are the same
+add_test(NAME case.packedBed.case2.staticBedSmoke
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/staticbed_smoke.sh ${CASE_WORK}/packedBed/case2-smoke
+                 ${CASE_WORK}/packedBed/case2-static-smoke)
+set_tests_properties(case.packedBed.case2.staticBedSmoke PROPERTIES LABELS "case" TIMEOUT 900
+                     FIXTURES_REQUIRED packedBed_case2_smoke)
+
 # Case 3's smoke with the fines' rotation off (BEDFLOW_ROTATION=off: fix nve,
 # as the study's decks; on, nve/sphere, is the default): that path runs and
 # passes the same checks; a value other than on|off is refused by name

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Geometry, bed and results of the packed-bed tutorials (the study's chapter 2).
 
-  packedbed.py setup CASE MODE [MESH [ROTATION]] writes system/blockMeshDict, topoSetDict,
+  packedbed.py setup CASE MODE [MESH [ROTATION [BED]]] writes system/blockMeshDict, topoSetDict,
                                      geometry.in
                                      (LIGGGHTS variables), system/runParameters
                                      (times and taps for controlDict) and
@@ -14,7 +14,8 @@
                                      (controlDict's probes and layer means) and
                                      TAP_LAYERS in setup.env
   packedbed.py bed                   constant/bed.csv and bed.data (LIGGGHTS
-                                     read_data) from bed.dump; porosity
+                                     read_data, or bedflow/staticbed's file)
+                                     from bed.dump; porosity
                                      report constant/porosity.csv
   packedbed.py results               postProcessing/holdUp.csv, fines.csv,
                                      pressureDrop.csv from the raw outputs
@@ -334,7 +335,7 @@ actions
 """
 
 
-def setup(case, mode, mesh="ogrid", rotation="on"):
+def setup(case, mode, mesh="ogrid", rotation="on", bed_model="frozen"):
     if case not in CASES or mode not in MODES:
         sys.exit(f"packedbed.py setup: unknown case '{case}' or mode '{mode}'. "
                  f"Cases: {', '.join(CASES)}; modes: {', '.join(MODES)}")
@@ -345,6 +346,10 @@ def setup(case, mode, mesh="ogrid", rotation="on"):
         sys.exit(f"packedbed.py setup: BEDFLOW_ROTATION '{rotation}' is not allowed: 'on' (the default: the fines"
                  " rotate, fix nve/sphere, no rolling friction) or 'off' (as the study's decks: fix nve, the fines"
                  " slide and never turn)")
+    if bed_model not in ("frozen", "static"):
+        sys.exit(f"packedbed.py setup: BEDFLOW_BED '{bed_model}' is not allowed: 'frozen' (the default: the bed's"
+                 " beads are LIGGGHTS atoms held by bedflow/frozen) or 'static' (bedflow/staticbed: the beads"
+                 " outside the atoms, met through the same contact law)")
     c, m = CASES[case], dict(MODES[mode])
     m["Kf"], m["demDt"] = fines_contact(c, m["cfdDt"])
     stretch = os.environ.get("BEDFLOW_END_TIME")
@@ -414,6 +419,8 @@ def setup(case, mode, mesh="ogrid", rotation="on"):
     dem += [f"variable        {k} equal {v[k]}" for k in v if k not in bedKeys and k != "areas"]
     dem.append(f'variable        areas string "{v["areas"]}"')
     dem.append(f"variable        fineIntegrator string {'nve/sphere' if rotation == 'on' else 'nve'}")
+    dem.append(f"variable        bedModel string {bed_model}")
+    dem.append(f"variable        staticBed equal {1 if bed_model == 'static' else 0}")
     (here / "geometry.in").write_text("\n".join(dem) + "\n")
     sample = max(1, round(0.002 / m["cfdDt"])) if mode != "smoke" else 1
     of = ["// Numbers of this case and mode (written by ../packedbed.py setup), read by controlDict",
@@ -428,7 +435,7 @@ def setup(case, mode, mesh="ogrid", rotation="on"):
     if not resumed:
         (here / "system" / "tapSampling").write_text("// written by ../packedbed.py taps once the mesh is made\n")
     (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx, m["bedSmoothing"]))
-    env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "AREAS": v["areas"],
+    env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "BED": bed_model, "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     if resumed and (here / "setup.env").is_file():
         kept = read_env(here).get("TAP_LAYERS")
@@ -780,10 +787,10 @@ def bed():
     out = ["x,y,z,d"] + [f"{x:.10g},{y:.10g},{z:.10g},{2 * r:.10g}" for (_, x, y, z, r) in beads]
     (here / "constant").mkdir(exist_ok=True)
     (here / "constant" / "bed.csv").write_text("\n".join(out) + "\n")
-    # LIGGGHTS data file of the frozen bed: id type diameter density x y z
+    # LIGGGHTS data file of the bed: id type diameter density x y z
     g = dem_variables(here)
     rho = {1: g["rhoSteel"], 2: g["rhoSteel"], 3: g["rhoAlu"]}
-    lines = ["LIGGGHTS data file: the frozen packed bed (packedbed.py bed)", "",
+    lines = ["LIGGGHTS data file: the packed bed (packedbed.py bed)", "",
              f"{len(beads)} atoms", "4 atom types", "",
              f"{-R_COL - 0.001} {R_COL + 0.001} xlo xhi", f"{-R_COL - 0.001} {R_COL + 0.001} ylo yhi",
              f"-0.001 {g['zTop'] + 0.002} zlo zhi", "", "Atoms", ""]
@@ -1150,7 +1157,7 @@ def ordering(dirs, at=None):
 if __name__ == "__main__":
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
     if cmd == "setup":
-        setup(sys.argv[2], sys.argv[3], *sys.argv[4:6])
+        setup(sys.argv[2], sys.argv[3], *sys.argv[4:7])
     elif cmd == "bed":
         bed()
     elif cmd == "walls":
