@@ -350,23 +350,28 @@ void FixStaticBed::setup(int vflag)
     post_force(vflag);
 }
 
-double* FixStaticBed::historySlot(int i, long beadId, const std::vector<char>& touching)
+double* FixStaticBed::historySlot(int i, long beadId)
 {
     double* h = history_->array_atom[i];
     int empty = -1;
-    for (int m = 0; m < maxContacts_; ++m)
-    {
-        double* slot = &h[m * slotSize_];
-        if (slot[0] == static_cast<double>(beadId)) return slot + 1;
-        if (empty < 0 && slot[0] == 0.0) empty = m;
-    }
+    for (int m = 0; m < maxContacts_ && empty < 0; ++m)
+        if (h[m * slotSize_] == 0.0) empty = m;
     if (empty < 0)
     {
         // full: the first bead not touched now makes room
+        const double* x = atom->x[i];
         for (int m = 0; m < maxContacts_ && empty < 0; ++m)
         {
             const auto it = localIndex_.find(static_cast<long>(h[m * slotSize_]));
-            if (it == localIndex_.end() || !touching[static_cast<std::size_t>(it->second)]) empty = m;
+            bool touching = false;
+            if (it != localIndex_.end())
+            {
+                const StaticSphere& t = grid_.spheres()[static_cast<std::size_t>(it->second)];
+                const double dx = x[0] - t.x[0], dy = x[1] - t.x[1], dz = x[2] - t.x[2];
+                const double rt = atom->radius[i] + t.radius;
+                touching = dx * dx + dy * dy + dz * dz < rt * rt;
+            }
+            if (!touching) empty = m;
         }
         if (empty < 0)
         {
@@ -390,7 +395,6 @@ void FixStaticBed::post_force(int)
     double** f = atom->f;
     double** torque = atom->torque;
     contactsNow_ = 0;
-    std::vector<char> touching;
     for (int i = 0; i < nlocal; ++i)
     {
         if (!(atom->mask[i] & groupbit)) continue;
@@ -409,20 +413,7 @@ void FixStaticBed::post_force(int)
                 for (int m = 0; m < maxContacts_ && !slot; ++m)
                     if (h[m * slotSize_] == static_cast<double>(s.id)) slot = &h[m * slotSize_] + 1;
             }
-            if (!slot)
-            {
-                // which beads this particle touches now (only for a full store)
-                touching.assign(beads.size(), 0);
-                for (int c2 = first; c2 < last; ++c2)
-                {
-                    const int k = candidates_[static_cast<std::size_t>(c2)];
-                    const StaticSphere& t = beads[static_cast<std::size_t>(k)];
-                    const double ex = x[0] - t.x[0], ey = x[1] - t.x[1], ez = x[2] - t.x[2];
-                    const double rt = atom->radius[i] + t.radius;
-                    touching[static_cast<std::size_t>(k)] = ex * ex + ey * ey + ez * ez < rt * rt;
-                }
-                slot = historySlot(i, s.id, touching);
-            }
+            if (!slot) slot = historySlot(i, s.id);
             if (contact_->addContact(i, s, slot, updateHistory, f[i], torque[i])) ++contactsNow_;
         }
     }

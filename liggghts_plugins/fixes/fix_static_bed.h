@@ -79,7 +79,7 @@ private:
     //  neighbour criterion); drops the history of beads no longer listed.
     void buildCandidates();
     //- The history slot of bead `id` of particle i (a new one on first touch).
-    double* historySlot(int i, long beadId, const std::vector<char>& touching);
+    double* historySlot(int i, long beadId);
 
     std::string file_;
     int maxContacts_ = 8;
