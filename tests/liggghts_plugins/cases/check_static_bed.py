@@ -10,7 +10,11 @@ on the same numbers, so only the order of the force sums differs), and the
 static bed on 2 ranks (LIGGGHTS splits the box at z = 14.5 mm, which the
 fine falls through) must follow the 1-rank run to the same bound. With the
 history carried over neighbour builds differently from the pair (kept while
-listed instead of only while overlapping) the first case missed by 7.5e-6 m. Fewer than five episodes in the
+listed instead of only while overlapping) the first case missed by 7.5e-6 m.
+Restart: both beds are written to a restart file in the middle of a contact
+and resumed; the static bed resumed must follow the frozen-atom bed resumed
+to the same bound (with its contact history not written to the restart it
+missed by 6.8e-4 m), and a resume with a changed bed file is refused. Fewer than five episodes in the
 reference cannot decide: that fails too.
 usage: check_static_bed.py EXE SCRATCH"""
 import math
@@ -37,7 +41,7 @@ def make_bed(seed=11):
     return beads
 
 
-def files(beads, mode, model):
+def files(beads, mode, model, after=""):
     contact = "pair_style gran %s\npair_coeff * *\nfix floor fine wall/gran %s primitive type 1 zplane 0\n" % (model, model)
     if mode == "frozen":
         lines = []
@@ -46,17 +50,17 @@ def files(beads, mode, model):
             lines.append("set atom %d diameter %.17g density 7850" % (k + 1, 2 * r))
         lines.append("group bed type 1")
         return {"beads.in": "\n".join(lines) + "\n", "contact.in": contact,
-                "bed.in": "fix bed bed bedflow/frozen\n"}
+                "bed.in": "fix bed bed bedflow/frozen\n", "after.in": after + "\n"}
     data = ["LIGGGHTS data file: the test's bed", "", "%d atoms" % len(beads), "2 atom types", "",
             "-0.012 0.012 xlo xhi", "-0.012 0.012 ylo yhi", "-0.001 0.03 zlo zhi", "", "Atoms", ""]
     data += ["%d 1 %.17g 7850 %.17g %.17g %.17g" % (k + 1, 2 * r, x, y, z) for k, (x, y, z, r) in enumerate(beads)]
     return {"beads.in": "# no bead atoms\n", "contact.in": contact, "bed.data": "\n".join(data) + "\n",
-            "bed.in": "fix bed fine bedflow/staticbed file bed.data %s\n" % model}
+            "bed.in": "fix bed fine bedflow/staticbed file bed.data %s\n" % model, "after.in": after + "\n"}
 
 
-def trace(folder):
+def trace(folder, name="fine.txt"):
     rows = []
-    with open(folder + "/post/fine.txt") as f:
+    with open(folder + "/post/" + name) as f:
         for line in f:
             if line.startswith("#") or not line.strip():
                 continue
@@ -97,6 +101,8 @@ for name, model in (("history", "model voigt tangential history"),
                              nprocs=nprocs, files=files(beads, mode, model))
         runs[(mode, nprocs)] = trace(folder)
     ref = runs[("frozen", 1)]
+    if name == "history":
+        runs_history_frozen = ref
     eps = episodes(ref, beads)
     if len(eps) < 5:
         print("%s: only %d contact episodes in the reference run: cannot decide" % (name, len(eps)))
@@ -120,6 +126,40 @@ for name, model in (("history", "model voigt tangential history"),
         print("%s: static bed np%d vs %s over the first 5 contacts (steps 0-%d, %d episodes in all): "
               "max distance %.3g m (bound %.0e) %s; over all %d steps %.3g m"
               % (name, nprocs, what, last, len(eps), dev, TOL, "ok" if ok else "EXCEEDED", n, whole))
+
+# Restart in the middle of a contact (the history must come back with the
+# particle): the static bed resumed follows the frozen-atom bed resumed; a
+# changed bed file is refused at the resume.
+model = "model voigt tangential history"
+ref = runs_history_frozen
+eps = episodes(ref, beads)
+k = (eps[2][0] + eps[2][1]) // 2
+at = int(ref[k][0])
+resumed = {}
+for mode in ("frozen", "static"):
+    folder = "%s/restart-%s" % (scratch, mode)
+    fine_id = len(beads) + 1 if mode == "frozen" else 1
+    demcase.run_liggghts(exe, folder, "static_bed_drop.in", {"fineId": fine_id, "steps": at},
+                         files=files(beads, mode, model, "write_restart post/drop.restart"))
+    demcase.run_liggghts(exe, folder, "static_bed_resume.in", {"fineId": fine_id, "steps": STEPS - at}, wipe=False)
+    resumed[mode] = trace(folder, "fine_resumed.txt")
+n = min(len(resumed["frozen"]), len(resumed["static"]))
+dev = deviation(resumed["static"], resumed["frozen"], n - 1) if n else float("inf")
+ok = n == STEPS - at and dev <= TOL
+failed = failed or not ok
+print("restart at step %d (inside contact episode 3, steps %d-%d): static bed resumed vs frozen-atom bed resumed "
+      "over %d steps: max distance %.3g m (bound %.0e) %s" % (at, int(ref[eps[2][0]][0]), int(ref[eps[2][1]][0]), n, dev,
+                                                             TOL, "ok" if ok else "EXCEEDED"))
+folder = "%s/restart-static" % scratch
+with open(folder + "/bed.data") as f:
+    text = f.read()
+with open(folder + "/bed.data", "w") as f:
+    f.write(text.replace("\n1 1 ", "\n1 2 ", 1))
+out = demcase.run_liggghts(exe, folder, "static_bed_resume.in", {"fineId": 1, "steps": 10}, wipe=False,
+                           expect_failure=True)
+refused = "is not the one the restart was written with" in out
+failed = failed or not refused
+print("resume with a changed bed file (bead 1's type): %s" % ("refused" if refused else "NOT refused"))
 if failed:
     raise SystemExit("FAIL")
 print("PASS")
