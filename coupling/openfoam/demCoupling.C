@@ -1,5 +1,7 @@
 #include "noRestrict.H"   // first: see the header
 #include "demCoupling.H"
+#include "IFstream.H"
+#include "OFstream.H"
 #include "cellWalk.H"
 
 #include "DemSession.hpp"
@@ -130,12 +132,51 @@ Foam::bedflow::demCoupling::demCoupling
             << " s (timestep in " << props.demInputScript << "): their ratio is "
             << ratio << ". Choose deltaT = N x " << dtDem << exit(FatalError);
     }
-    if (mesh.time().controlDict().getOrDefault<bool>("adjustTimeStep", false))
+    dtDem_ = dtDem;
+    plannedSteps_ = nDemSteps_;
+    const scalar t0 = mesh.time().value();
+    stepCount_ = std::llround(t0/dtDem);
+    if (mag(stepCount_*dtDem - t0) > 1e-6*dtDem)
     {
-        FatalIOErrorInFunction(mesh.time().controlDict())
-            << "adjustTimeStep yes cannot be used with particles liggghts:"
-            << " the CFD step must stay a multiple of the DEM step"
-            << exit(FatalIOError);
+        FatalErrorInFunction
+            << "The run starts at time " << t0 << " s, which is not a whole"
+            << " number of DEM steps of " << dtDem << " s" << exit(FatalError);
+    }
+    adjustTimeStep_ =
+        mesh.time().controlDict().getOrDefault<bool>("adjustTimeStep", false);
+    if (adjustTimeStep_)
+    {
+        const dictionary& cd = mesh.time().controlDict();
+        const word control = cd.get<word>("writeControl");
+        if (control == "runTime" || control == "adjustableRunTime")
+        {
+            const scalar interval = cd.get<scalar>("writeInterval");
+            const scalar k = interval/dtDem;
+            if (mag(k - std::round(k)) > 1e-6*k)
+            {
+                FatalIOErrorInFunction(cd)
+                    << "with adjustTimeStep yes and particles liggghts the"
+                    << " writeInterval " << interval << " s must be a whole"
+                    << " number of DEM steps of " << dtDem << " s (the CFD"
+                    << " steps land on the write times): their ratio is " << k
+                    << exit(FatalIOError);
+            }
+        }
+        if (restarted_)
+        {
+            const fileName planned =
+                plannedStepsFile(restartFile(mesh.time().timeName()));
+            if (isFile(planned))
+            {
+                IFstream is(planned);
+                label n = 0;
+                is >> n;
+                if (n >= 1)
+                {
+                    plannedSteps_ = n;
+                }
+            }
+        }
     }
 
     // on every rank together, not later on whichever rank first holds a
@@ -159,7 +200,9 @@ Foam::bedflow::demCoupling::demCoupling
     Info<< "demCoupling: LIGGGHTS from " << props.demInputScript << ", "
         << dem_->totalParticles() << " particles (coupled group "
         << props.demGroup << "), DEM step " << dtDem
-        << " s, " << nDemSteps_ << " DEM steps per CFD step, drag law "
+        << " s, " << nDemSteps_ << " DEM steps per CFD step"
+        << (adjustTimeStep_ ? " (adjustTimeStep: from the Courant number)" : "")
+        << ", drag law "
         << props.dragLaw << ", void fraction " << props.voidFraction << nl << endl;
 }
 
@@ -215,8 +258,91 @@ void Foam::bedflow::demCoupling::write() const
                 << endl;
             return;
         }
+        if (adjustTimeStep_ && Pstream::master())
+        {
+            OFstream os(plannedStepsFile(file));
+            os << plannedSteps_ << nl;
+        }
         dem_->writeRestart(file);
     }
+}
+
+
+Foam::fileName Foam::bedflow::demCoupling::plannedStepsFile(const fileName& restart)
+{
+    return restart + ".steps";
+}
+
+
+void Foam::bedflow::demCoupling::setDeltaT
+(
+    Time& runTime,
+    scalar CoNum,
+    scalar maxCo,
+    scalar maxDeltaT
+)
+{
+    if (!adjustTimeStep_)
+    {
+        return;
+    }
+    // Courant number per DEM step of the step just taken (Co grows linearly
+    // with the step); CoNum is the maximum over all ranks
+    const scalar coPerStep = CoNum/max(nDemSteps_, label(1));
+    label n = plannedSteps_;
+    if (coPerStep*n > maxCo)
+    {
+        n = label(maxCo/coPerStep);
+    }
+    else if (coPerStep*(n + 1) <= maxCo/1.05)
+    {
+        ++n;
+    }
+    label limit = label(maxDeltaT/dtDem_*(1 + 1e-9));
+    const scalar tau = returnReduce(minResponseTime_, minOp<scalar>());
+    if (tau < VGREAT)
+    {
+        limit = min(limit, label(0.1*tau/dtDem_*(1 + 1e-9)));
+    }
+    plannedSteps_ = max(label(1), min(n, limit));
+
+    // Land on the next write time and on the end time. OpenFOAM writes (and
+    // stops) at the step that ends no more than half a step before them: a
+    // remainder of up to 1.5 steps is split into two, the first ending more
+    // than half of itself before the target, the second landing on it.
+    label take = plannedSteps_;
+    const auto land = [&take](long long toTarget)
+    {
+        if (toTarget >= 1 && toTarget <= take)
+        {
+            take = label(toTarget);
+        }
+        else if (toTarget > take && 2*toTarget <= 3*static_cast<long long>(take))
+        {
+            take = label((2*toTarget - 1)/3);
+        }
+    };
+    const word control = runTime.controlDict().get<word>("writeControl");
+    const scalar t = stepCount_*dtDem_;
+    if (control == "runTime" || control == "adjustableRunTime")
+    {
+        const scalar interval = runTime.controlDict().get<scalar>("writeInterval");
+        const long long perWrite = std::llround(interval/dtDem_);
+        const long long start = std::llround(runTime.startTime().value()/dtDem_);
+        land(perWrite - (stepCount_ - start) % perWrite);
+    }
+    land(std::llround(runTime.endTime().value()/dtDem_) - stepCount_);
+    nDemSteps_ = take;
+    runTime.setDeltaT(take*dtDem_, false);
+    Info<< "deltaT = " << runTime.deltaTValue() << " (" << take << " DEM steps; planned "
+        << plannedSteps_ << ", Courant number " << CoNum << " at t = " << t << ")" << endl;
+}
+
+
+void Foam::bedflow::demCoupling::alignTime(Time& runTime)
+{
+    stepCount_ += nDemSteps_;
+    runTime.setTime(stepCount_*dtDem_, runTime.timeIndex());
 }
 
 

@@ -70,6 +70,19 @@ class demCoupling
     label nDemSteps_;
     bool restarted_;
 
+    //- The gas on its own step (controlDict adjustTimeStep yes): the DEM
+    //  step [s], the planned DEM steps per CFD step (the taken step may be
+    //  shorter to land on a write or the end time), and the DEM steps since
+    //  time 0, which set the CFD clock
+    bool adjustTimeStep_ = false;
+    scalar dtDem_ = 0;
+    label plannedSteps_ = 0;
+    long long stepCount_ = 0;
+
+    //- <restart file>.steps: the planned DEM steps per CFD step, so that a
+    //  resumed run takes the steps the uninterrupted one takes
+    static fileName plannedStepsFile(const fileName& restart);
+
     //- This rank's DEM particles and the particles received, as of the
     //  last evolve()
     std::vector<::bedflow::coupling::ParticleRecord> local_;
@@ -131,8 +144,21 @@ public:
     //- Print the time spent in the DEM and in the coupling so far
     void reportTiming() const;
 
-    //- DEM steps per CFD step
+    //- DEM steps per CFD step (of the step being taken)
     label nDemSteps() const { return nDemSteps_; }
+
+    //- Before ++runTime: with adjustTimeStep, the CFD step as a whole number
+    //  of DEM steps from the globally reduced Courant number CoNum of the
+    //  last step: lowered at once to keep Co <= maxCo, raised by one DEM step
+    //  per CFD step while Co of the longer step stays 5 % below maxCo,
+    //  within maxDeltaT and a tenth of the fastest particle response time;
+    //  shortened to land exactly on the next write time and the end time.
+    //  Without adjustTimeStep the step stays deltaT.
+    void setDeltaT(Time& runTime, scalar CoNum, scalar maxCo, scalar maxDeltaT);
+
+    //- After ++runTime: the CFD time is the DEM step count times the DEM
+    //  step (no drift of a sum of steps)
+    void alignTime(Time& runTime);
 
     //- Whether the DEM resumed from a restart file; the coupling forces in
     //  effect at the restart time came back with it

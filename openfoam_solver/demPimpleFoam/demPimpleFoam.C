@@ -67,7 +67,12 @@ int main(int argc, char *argv[])
     #include "initContinuityErrs.H"
     #include "createFields.H"
     #include "CourantNo.H"
-    #include "setInitialDeltaT.H"
+    if (!dem)
+    {
+        // (with LIGGGHTS the step stays a whole number of DEM steps: the
+        // coupling sets it in the time loop)
+        #include "setInitialDeltaT.H"
+    }
 
     const scalar firstDeltaT = runTime.deltaTValue();
     word lastWrittenTime = runTime.timeName();
@@ -79,10 +84,22 @@ int main(int argc, char *argv[])
         #include "readTimeControls.H"
         #include "CourantNo.H"
         #include "adviseCourant.H"
-        #include "setDeltaT.H"
+        if (dem)
+        {
+            // a whole number of DEM steps (adjustTimeStep: from CoNum)
+            dem->setDeltaT(runTime, CoNum, maxCo, maxDeltaT);
+        }
+        else
+        {
+            #include "setDeltaT.H"
+        }
         #include "divergenceGuard.H"
 
         ++runTime;
+        if (dem)
+        {
+            dem->alignTime(runTime);
+        }
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 

@@ -39,6 +39,12 @@ set_tests_properties(case.consistency.fixedBedErgun.np1VsNp2 PROPERTIES
 add_test(NAME case.coupling.badInput
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupling_errors.sh ${CASE_WORK}/couplingErrors)
 set_tests_properties(case.coupling.badInput PROPERTIES LABELS "case" TIMEOUT 300)
+# The gas on its own step (adjustTimeStep yes with LIGGGHTS): whole DEM steps,
+# the plan's rules, landing on write and end times, a resume taking the same
+# steps; a writeInterval the steps cannot land on is refused
+add_test(NAME case.coupling.gasStep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gas_step.sh ${CASE_WORK}/gasStep)
+set_tests_properties(case.coupling.gasStep PROPERTIES LABELS "case" TIMEOUT 300)
 
 # Coupled settling (demPimpleFoam hosting LIGGGHTS): terminal velocity against
 # Schiller-Naumann (the tutorial's own check), exact momentum exchange, and 1

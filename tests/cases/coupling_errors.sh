@@ -54,7 +54,6 @@ cp -r "$BEDFLOW_DIR/tutorials/validation/settling" "$tut"
 base="$tut/runs/base"
 check dtNotMultiple   's/^deltaT .*/deltaT 2.5e-5;/' "The CFD time step 2.5e-05 s .* is not a multiple of the DEM time step 1e-05 s" system/controlDict
 check responseTime    's/^deltaT .*/deltaT 0.3;/' "Advisor (responseTime): the CFD step 0.3 s is .* times the fastest particle response time" system/controlDict
-check adjustTimeStep  's/^adjustTimeStep .*/adjustTimeStep yes;/' "adjustTimeStep yes cannot be used with particles liggghts" system/controlDict
 check missingScript   's/in.liggghts/in.missing/' "cannot read the DEM input script .*in.missing"
 check negativeSmoothing 's/^smoothingLength .*/smoothingLength -1;/' "smoothingLength -1 .* must be >= 0"
 check missingGroup    's/inputScript "in.liggghts";/&\n    group fines;/' "defines no group 'fines' to couple"
