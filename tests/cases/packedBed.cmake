@@ -43,6 +43,15 @@ add_test(NAME case.packedBed.case2.staticBedSmoke
 set_tests_properties(case.packedBed.case2.staticBedSmoke PROPERTIES LABELS "case" TIMEOUT 900
                      FIXTURES_REQUIRED packedBed_case2_smoke)
 
+# Case 2's smoke with the gas on its own step (BEDFLOW_GAS_STEP=courant:
+# adjustTimeStep, whole DEM steps from the Courant number) and the static bed:
+# that path runs and passes the same checks
+add_test(NAME case.packedBed.case2.gasStepSmoke
+         COMMAND ${CMAKE_COMMAND} -E env BEDFLOW_GAS_STEP=courant BEDFLOW_BED=static
+                 bash ${CMAKE_CURRENT_LIST_DIR}/packedbed.sh case2 ${CASE_WORK}/packedBed/case2-gas-step-smoke)
+set_tests_properties(case.packedBed.case2.gasStepSmoke PROPERTIES LABELS "case" TIMEOUT 900)
+bedflow_reuse_bed(case.packedBed.case2.gasStepSmoke case2-smoke)
+
 # Case 3's smoke with the fines' rotation off (BEDFLOW_ROTATION=off: fix nve,
 # as the study's decks; on, nve/sphere, is the default): that path runs and
 # passes the same checks; a value other than on|off is refused by name

@@ -350,6 +350,18 @@ def setup(case, mode, mesh="ogrid", rotation="on", bed_model="frozen"):
         sys.exit(f"packedbed.py setup: BEDFLOW_BED '{bed_model}' is not allowed: 'frozen' (the default: the bed's"
                  " beads are LIGGGHTS atoms held by bedflow/frozen) or 'static' (bedflow/staticbed: the beads"
                  " outside the atoms, met through the same contact law)")
+    gas_step = os.environ.get("BEDFLOW_GAS_STEP", "fixed")
+    if gas_step not in ("fixed", "courant"):
+        sys.exit(f"packedbed.py setup: BEDFLOW_GAS_STEP '{gas_step}' is not allowed: 'fixed' (the default: the"
+                 " mode's deltaT) or 'courant' (adjustTimeStep: whole DEM steps from the Courant number,"
+                 " BEDFLOW_MAXCO, default 0.5)")
+    max_co_text = os.environ.get("BEDFLOW_MAXCO", "0.5")
+    try:
+        max_co = float(max_co_text)
+        if not 0 < max_co <= 1:
+            raise ValueError
+    except ValueError:
+        sys.exit(f"packedbed.py setup: BEDFLOW_MAXCO '{max_co_text}' is not allowed: a Courant number in (0, 1]")
     c, m = CASES[case], dict(MODES[mode])
     m["Kf"], m["demDt"] = fines_contact(c, m["cfdDt"])
     stretch = os.environ.get("BEDFLOW_END_TIME")
@@ -425,17 +437,30 @@ def setup(case, mode, mesh="ogrid", rotation="on", bed_model="frozen"):
     sample = max(1, round(0.002 / m["cfdDt"])) if mode != "smoke" else 1
     of = ["// Numbers of this case and mode (written by ../packedbed.py setup), read by controlDict",
           f"endTime         {m['end']};", f"deltaT          {m['cfdDt']};   // {round(m['cfdDt'] / m['demDt'])} DEM steps",
-          f"writeInterval   {m['write']:.12g};", f"sampleEvery     {sample};   // CFD steps between pressure samples",
+          f"writeInterval   {m['write']:.12g};",
           f"rWallProbe      {wall_probe_radius(mesh, m, dx):.6g};   // in the wall's cell layer [m]",
           f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
+    if gas_step == "courant":
+        # the taps sampled every 0.002 s of simulated time (the steps vary)
+        of += ["adjustTimeStep  yes;   // BEDFLOW_GAS_STEP=courant", f"maxCo           {max_co:g};",
+               "maxDeltaT       0.002;", "sampleControl   runTime;", "sampleInterval  0.002;"]
+    else:
+        of += ["adjustTimeStep  no;", "sampleControl   timeStep;", f"sampleInterval  {sample};"]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")
     # the tap sampling needs the final mesh (packedbed.py taps, after blockMesh);
     # a resumed run keeps its mesh, so its sampling too
     if not resumed:
         (here / "system" / "tapSampling").write_text("// written by ../packedbed.py taps once the mesh is made\n")
     (here / "constant" / "meshCoupling").write_text(mesh_coupling(mesh, dx, m["bedSmoothing"]))
-    env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "BED": bed_model, "AREAS": v["areas"],
+    if resumed and (here / "setup.env").is_file():
+        was = read_env(here).get("GAS_STEP", "fixed")
+        now = gas_step if gas_step == "fixed" else f"courant {max_co:g}"
+        if was != now:
+            sys.exit(f"packedbed.py setup: --resume: the run was set up with the gas step '{was}' (BEDFLOW_GAS_STEP,"
+                     f" BEDFLOW_MAXCO), not '{now}': set them as for the first run")
+    env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "BED": bed_model,
+           "GAS_STEP": gas_step if gas_step == "fixed" else f"courant {max_co:g}", "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     if resumed and (here / "setup.env").is_file():
         kept = read_env(here).get("TAP_LAYERS")
@@ -466,6 +491,12 @@ def setup(case, mode, mesh="ogrid", rotation="on", bed_model="frozen"):
     print(f"- DEM: fines spring K = {m['Kf']:g} N/m (deck: {c['Kdeck']:g}) with dt = {m['demDt']:g} s (deck: 1e-5, "
           f"1-2 steps per contact, refused by the advisor); 20 steps per fine-fine contact and <= 5 % overlap")
     print(f"  at the advisor's impact speed; {round(m['cfdDt'] / m['demDt'])} DEM steps per CFD step")
+    if gas_step == "courant":
+        print(f"- the gas on its own step (BEDFLOW_GAS_STEP=courant): whole DEM steps from the Courant number,"
+              f" maxCo {max_co:g} (BEDFLOW_MAXCO), at most 0.002 s; taps sampled every 0.002 s")
+    if bed_model == "static":
+        print("- the bed as static beads outside the DEM's atoms (BEDFLOW_BED=static: bedflow/staticbed, the same"
+              " contact law as the frozen atoms)")
     if rotation == "on":
         print("- the fines rotate (fix nve/sphere, no rolling friction); the decks run without rotation:"
               " BEDFLOW_ROTATION=off does (fix nve)")
@@ -618,8 +649,8 @@ wallTaps
 {{
     type            probes;
     libs            ("libsampling.so");
-    writeControl    timeStep;
-    writeInterval   $sampleEvery;
+    writeControl    $sampleControl;
+    writeInterval   $sampleInterval;
     fields          (p);
     probeLocations
     (
@@ -633,8 +664,8 @@ tapLayerMean
 {{
     type            volFieldValue;
     libs            ("libfieldFunctionObjects.so");
-    writeControl    timeStep;
-    writeInterval   $sampleEvery;
+    writeControl    $sampleControl;
+    writeInterval   $sampleInterval;
     log             false;
     writeFields     false;
     regionType      cellZone;
