@@ -362,6 +362,14 @@ def setup(case, mode, mesh="ogrid", rotation="on", bed_model="frozen"):
             raise ValueError
     except ValueError:
         sys.exit(f"packedbed.py setup: BEDFLOW_MAXCO '{max_co_text}' is not allowed: a Courant number in (0, 1]")
+    shift_text = os.environ.get("BEDFLOW_FEED_SHIFT", "0")
+    try:
+        feed_shift = float(shift_text)
+        if not abs(feed_shift) <= 1e-4:
+            raise ValueError
+    except ValueError:
+        sys.exit(f"packedbed.py setup: BEDFLOW_FEED_SHIFT '{shift_text}' is not allowed: a shift of the feed"
+                 " region along z of at most 1e-4 m (an ensemble member: runs differing by round-off-sized shifts)")
     c, m = CASES[case], dict(MODES[mode])
     m["Kf"], m["demDt"] = fines_contact(c, m["cfdDt"])
     stretch = os.environ.get("BEDFLOW_END_TIME")
@@ -415,7 +423,8 @@ def setup(case, mode, mesh="ogrid", rotation="on", bed_model="frozen"):
         "dtAlu": alumina_pour_step(c),
         "every": max(1, round(m["write"] / m["demDt"] / 50)),
         "impact": IMPACT, "dxMesh": dxMesh,
-        **feed_region(mode, extraTop),
+        **{k: (val + feed_shift if k in ("feedZ0", "feedZ1") else val)
+           for k, val in feed_region(mode, extraTop).items()},
         "gasRho": RHO_GAS, "gasMu": MU_GAS,
     }
     v["areas"] = " ".join(f"{z:.6g}" for z in areas)
@@ -459,8 +468,13 @@ def setup(case, mode, mesh="ogrid", rotation="on", bed_model="frozen"):
         if was != now:
             sys.exit(f"packedbed.py setup: --resume: the run was set up with the gas step '{was}' (BEDFLOW_GAS_STEP,"
                      f" BEDFLOW_MAXCO), not '{now}': set them as for the first run")
+        was_shift = read_env(here).get("FEED_SHIFT", "0")
+        if float(was_shift) != feed_shift:
+            sys.exit(f"packedbed.py setup: --resume: the run was set up with BEDFLOW_FEED_SHIFT {was_shift}, not"
+                     f" {feed_shift:g}: set it as for the first run")
     env = {"CASE": case, "MODE": mode, "MESH": mesh, "ROTATION": rotation, "BED": bed_model,
-           "GAS_STEP": gas_step if gas_step == "fixed" else f"courant {max_co:g}", "AREAS": v["areas"],
+           "GAS_STEP": gas_step if gas_step == "fixed" else f"courant {max_co:g}", "FEED_SHIFT": f"{feed_shift:g}",
+           "AREAS": v["areas"],
            "TAPS": " ".join(f"{z:.6g}" for z in taps)}
     if resumed and (here / "setup.env").is_file():
         kept = read_env(here).get("TAP_LAYERS")
