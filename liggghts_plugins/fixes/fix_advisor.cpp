@@ -1,5 +1,7 @@
 #include "fixes/fix_advisor.h"
 
+#include "bed/static_obstacle.h"
+
 #include "advisor/injection_source.h"
 #include "advisor/terminal_speed.h"
 #include "advisor/time_step_advice.h"
@@ -182,8 +184,22 @@ double FixAdvisor::impactSpeed(const std::map<int, TypeSample>& types, const std
 
 void FixAdvisor::setup(int)
 {
-    const std::map<int, TypeSample> types = sampleTypes();
-    const std::vector<int> frozen = frozenTypes(types);
+    std::map<int, TypeSample> types = sampleTypes();
+    std::vector<int> frozen = frozenTypes(types);
+    // the spheres of a static bed (no atoms): partners of infinite mass
+    std::vector<int> statics;
+    for (int f = 0; f < modify->nfix; ++f)
+        if (auto* o = dynamic_cast<const StaticObstacle*>(modify->fix[f]))
+            for (const auto& td : o->typeDiameters())
+            {
+                TypeSample& s = types[td.first];
+                s.diameter = s.diameter > 0.0 ? std::min(s.diameter, td.second) : td.second;
+                if (s.mass <= 0.0) s.mass = HUGE_VAL;
+                s.count = std::max(s.count, 2L);
+                if (std::find(frozen.begin(), frozen.end(), td.first) == frozen.end()) frozen.push_back(td.first);
+                statics.push_back(td.first);
+            }
+    auto isStatic = [&](int t) { return std::find(statics.begin(), statics.end(), t) != statics.end(); };
     auto isFrozen = [&](int t) { return std::find(frozen.begin(), frozen.end(), t) != frozen.end(); };
     const std::vector<int> walls = wallTypes();
     advisor::Limits limits{update->dt, impactSpeed(types, frozen), minSteps_, maxOverlap_};
@@ -247,7 +263,8 @@ void FixAdvisor::setup(int)
                 double meff = i->second.mass * j->second.mass / (i->second.mass + j->second.mass);
                 if (isFrozen(ti)) meff = j->second.mass;
                 if (isFrozen(tj)) meff = i->second.mass;
-                check(std::to_string(ti) + "-" + std::to_string(tj) + (isFrozen(ti) || isFrozen(tj) ? "(frozen)" : ""),
+                check(std::to_string(ti) + "-" + std::to_string(tj) +
+                          (isStatic(ti) || isStatic(tj) ? "(static)" : isFrozen(ti) || isFrozen(tj) ? "(frozen)" : ""),
                       ti, tj, meff, std::min(i->second.diameter, j->second.diameter), pairLaw_);
             }
     }

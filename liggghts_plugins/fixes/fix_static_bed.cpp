@@ -89,6 +89,8 @@ FixStaticBed::FixStaticBed(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, a
         maxBeadRadius_ = std::max(maxBeadRadius_, s.radius);
         minType_ = minType_ == 0 ? s.type : std::min(minType_, s.type);
         maxType_ = std::max(maxType_, s.type);
+        const auto it = typeDiameters_.find(s.type);
+        typeDiameters_[s.type] = it == typeDiameters_.end() ? 2.0 * s.radius : std::min(it->second, 2.0 * s.radius);
     }
 
     vector_flag = 1;

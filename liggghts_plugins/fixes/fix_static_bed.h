@@ -36,6 +36,7 @@
 #include "contact/static_partner_contact.h"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -69,6 +70,7 @@ public:
     int min_type() override { return minType_; }
     int max_type() override { return maxType_; }
     bool overlaps(const double x[3], double radius) const override;
+    std::map<int, double> typeDiameters() const override { return typeDiameters_; }
 
 private:
     //- Rank 0 reads the file, every rank gets all beads (then keeps its share).
@@ -91,6 +93,7 @@ private:
     double checksum_ = 0.0;
     double maxBeadRadius_ = 0.0;
     int minType_ = 0, maxType_ = 0;
+    std::map<int, double> typeDiameters_;
     double reach_ = 0.0;         //- the share's halo around the subdomain [m]
     double heldFor_[6] = {0, 0, 0, 0, 0, 0};  //- subdomain the share was taken for
     bool held_ = false;
