@@ -42,10 +42,11 @@ add_library(bedflow_dem_kernels INTERFACE)
 target_include_directories(bedflow_dem_kernels INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # ------------------------------------------------------------- plugin library
-add_library(bedflow_liggghts SHARED
+set(BEDFLOW_LIGGGHTS_SOURCES
   advisor/contact_law_listener.cpp
   common/argument_reader.cpp
   common/csv_file.cpp
+  common/error_messages.cpp
   common/flush_on_abort.cpp
   contact/normal_model_voigt.cpp
   contact/rolling_model_contact_circle.cpp
@@ -62,9 +63,27 @@ add_library(bedflow_liggghts SHARED
   registration/liggghts_private_access.cpp
   registration/style_table.cpp
 )
+add_library(bedflow_liggghts SHARED ${BEDFLOW_LIGGGHTS_SOURCES})
 target_include_directories(bedflow_liggghts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bedflow_liggghts PUBLIC bedflow::liggghts_headers bedflow_dem_kernels)
 
 # ------------------------------------------------------------------- driver
 add_executable(liggghts-bedflow driver/liggghts_bedflow.cpp)
 target_link_libraries(liggghts-bedflow PRIVATE bedflow_liggghts)
+
+# A sanitized copy of the plugins and the driver (AddressSanitizer and
+# UBSan), built from the same sources, for the bad-input tests and a few
+# cases (no invalid read or write, no undefined behaviour). Debian's
+# libliggghts is not instrumented: only bedflow's own code is checked.
+# Unoptimised, to keep its compile time down, as the material CLI's.
+if(BEDFLOW_BUILD_TESTS)
+  set(sanitize -fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_library(bedflow_liggghts_asan SHARED ${BEDFLOW_LIGGGHTS_SOURCES})
+  target_include_directories(bedflow_liggghts_asan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(bedflow_liggghts_asan PUBLIC bedflow::liggghts_headers bedflow_dem_kernels)
+  target_compile_options(bedflow_liggghts_asan PRIVATE ${sanitize} -O0 -g)
+  target_link_options(bedflow_liggghts_asan PUBLIC -fsanitize=address,undefined)
+  add_executable(liggghts-bedflow-asan driver/liggghts_bedflow.cpp)
+  target_compile_options(liggghts-bedflow-asan PRIVATE ${sanitize} -O0 -g)
+  target_link_libraries(liggghts-bedflow-asan PRIVATE bedflow_liggghts_asan)
+endif()

@@ -2,6 +2,7 @@
 #include "DemSession.hpp"
 
 #include "FixCouplingForce.h"
+#include "common/error_messages.h"
 #include "registration/liggghts_private_access.h"
 #include "registration/register_styles.h"
 
@@ -88,6 +89,7 @@ DemSession::DemSession(MPI_Comm comm, const std::string& inputScript,
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     impl_->lmp = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), impl_->comm);
+    bedflow::withoutSpecialMessages(*impl_->lmp);
     bedflow::registerStyles(impl_->lmp);
     bedflow::addFixStyle(*impl_->lmp->modify, "bedflow/couplingForce", &createCouplingForce);
     for (const auto& [name, value] : variables) {

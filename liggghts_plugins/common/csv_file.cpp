@@ -72,30 +72,58 @@ std::string CsvFile::prepare(int rank, const std::string& path, const std::strin
     return "";
 }
 
+std::string CsvFile::earlierRows(std::vector<std::string>& rows) const
+{
+    std::ifstream in(path_);
+    std::string text;
+    if (!in || !std::getline(in, text)) return "";
+    if (text != header_)
+        return "'" + path_ + "' has another header than this run's (" + text + "): not this run's file";
+    while (std::getline(in, text)) rows.push_back(text);
+    return "";
+}
+
 std::string CsvFile::begin(bool resume, double before)
 {
     begun_ = true;
     if (rank_ != 0) return "";
-    std::vector<std::string> kept;
+    std::vector<std::string> rows, kept;
     if (resume)
     {
-        std::ifstream in(path_);
-        std::string text;
-        if (in && std::getline(in, text))
+        const std::string problem = earlierRows(rows);
+        if (!problem.empty()) return problem;
+        // rows up to the restart time are the earlier run's; the rows
+        // from it on are written again
+        for (const std::string& row : rows)
         {
-            if (text != header_)
-                return "'" + path_ + "' has another header than this run's (" + text + "): not this run's file";
-            // rows up to the restart time are the earlier run's; the rows
-            // from it on are written again
-            while (std::getline(in, text))
-            {
-                char* end = nullptr;
-                const double t = std::strtod(text.c_str(), &end);
-                if (end == text.c_str() || !(t < before - 1e-9 * std::max(std::fabs(before), 1e-3))) break;
-                kept.push_back(text);
-            }
+            char* end = nullptr;
+            const double t = std::strtod(row.c_str(), &end);
+            if (end == row.c_str() || !(t < before - 1e-9 * std::max(std::fabs(before), 1e-3))) break;
+            kept.push_back(row);
         }
     }
+    return start(kept);
+}
+
+std::string CsvFile::beginKeepingRows(bool resume, std::size_t count)
+{
+    begun_ = true;
+    if (rank_ != 0) return "";
+    std::vector<std::string> rows;
+    if (resume)
+    {
+        const std::string problem = earlierRows(rows);
+        if (!problem.empty()) return problem;
+        if (rows.size() < count)
+            return "'" + path_ + "' holds " + std::to_string(rows.size()) + " rows, the restart file counts " +
+                   std::to_string(count) + " written: not the file of the run that wrote it";
+        rows.resize(count);
+    }
+    return start(rows);
+}
+
+std::string CsvFile::start(const std::vector<std::string>& kept)
+{
     // the kept rows go to a new file that replaces the old one whole: an
     // interrupted start loses nothing
     const std::string fresh = path_ + ".new";

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace bedflow
 {
@@ -30,12 +31,21 @@ public:
     //  or why they failed (resume: a file with another header).
     std::string prepare(int rank, const std::string& path, const std::string& header);
     std::string begin(bool resume, double before);
+    //- As begin(), keeping the first `rows` rows of the earlier run (for
+    //  tables not ordered by their first column); fails when it has fewer
+    std::string beginKeepingRows(bool resume, std::size_t rows);
     bool begun() const { return begun_; }
 
     //- Writes one line (rank 0; ignored elsewhere) and flushes it.
     void line(const std::string& text);
 
 private:
+    //- Starts the file with the rows kept[0..] (header written first)
+    std::string start(const std::vector<std::string>& kept);
+    //- The earlier run's rows (empty when the file does not exist yet), or
+    //  why it is not this run's file
+    std::string earlierRows(std::vector<std::string>& rows) const;
+
     std::FILE* file_ = nullptr;
     int rank_ = 0;
     bool begun_ = false;

@@ -9,8 +9,9 @@
 namespace bedflow
 {
 
-//- True when LIGGGHTS restored the fix's state from a restart file (the
-//  fix's recent_restart), or when the script defines the variable
+//- True when LIGGGHTS restored the fix's state from a restart file (pass
+//  recent_restart or a flag the fix's restart() set: LIGGGHTS clears
+//  recent_restart before the fixes' setup), or when the script defines the variable
 //  bedflowResume. demPimpleFoam defines it when it resumes the DEM from a
 //  restart file: there the fixes are made after read_restart and LIGGGHTS
 //  does not mark them restored.

@@ -6,6 +6,7 @@
 // the missing screen), so it is read as `-screen /dev/null`; and a run
 // stopped by SIGINT or SIGTERM exits with 128 + the signal, where LIGGGHTS
 // ends the run early and exits 0.
+#include "common/error_messages.h"
 #include "registration/register_styles.h"
 
 #include "input.h"
@@ -56,6 +57,7 @@ int main(int argc, char** argv)
 
     {
         LAMMPS_NS::LAMMPS liggghts(argc, args.data(), MPI_COMM_WORLD);
+        bedflow::withoutSpecialMessages(liggghts);
         bedflow::registerStyles(&liggghts);
         liggghts.input->file();
     }

@@ -1,10 +1,13 @@
 #include "fixes/fix_contact_force.h"
 
 #include "common/argument_reader.h"
+#include "common/restart_clock.h"
+#include "common/resumed_run.h"
 
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "input.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
@@ -42,12 +45,30 @@ FixContactForce::FixContactForce(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
     }
     if (nevery <= 0) args.failMessage("keyword 'every' is required (output interval in steps, >= 1)");
     if (path_.empty()) args.failMessage("keyword 'file' is required (CSV output path)");
-    const std::string problem = csv_.open(comm->me, path_, "time[s],Fx[N],Fy[N],Fz[N],F[N],contacts");
+    const std::string problem = csv_.prepare(comm->me, path_, "time[s],Fx[N],Fy[N],Fz[N],F[N],contacts");
     if (!problem.empty()) args.fail("file", path_, "a writable path (" + problem + ")");
     vector_flag = 1;
     size_vector = 5;
     global_freq = nevery;
     extvector = 1;
+    restart_global = 1;  // the clock, and the CSV file continued on a restart
+}
+
+void FixContactForce::write_restart(FILE* fp)
+{
+    if (comm->me != 0) return;
+    const SavedClock clock = clockNow(*update);
+    const double state[2] = {clock.time, clock.step};
+    const int size = sizeof state;
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(state, sizeof(double), 2, fp);
+}
+
+void FixContactForce::restart(char* buf)
+{
+    restored_ = true;
+    const double* state = reinterpret_cast<const double*>(buf);
+    restoreClock(*update, SavedClock{state[0], state[1]});
 }
 
 int FixContactForce::setmask()
@@ -82,6 +103,12 @@ void FixContactForce::init_list(int, NeighList* list)
 
 void FixContactForce::setup(int)
 {
+    if (!csv_.begun())
+    {
+        // a resumed run keeps the rows before its restart time
+        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time());
+        if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
+    }
     measure();
 }
 

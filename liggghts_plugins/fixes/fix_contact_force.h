@@ -7,7 +7,8 @@
 // It reads the forces right after LIGGGHTS' granular pair computed them, so
 // it must come before every fix that adds or removes forces (walls, gravity,
 // bedflow/frozen's fix freeze, coupling): it refuses to run otherwise and
-// names the fix to move.  Wall contacts are therefore not included.
+// names the fix to move.  Wall contacts are therefore not included.  A run
+// resumed from a restart file keeps the rows before its restart time.
 #ifndef BEDFLOW_FIX_CONTACT_FORCE_H
 #define BEDFLOW_FIX_CONTACT_FORCE_H
 
@@ -26,6 +27,8 @@ public:
     FixContactForce(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
 
     int setmask() override;
+    void write_restart(FILE* fp) override;
+    void restart(char* buf) override;
     void init() override;
     void init_list(int, LAMMPS_NS::NeighList* list) override;
     void setup(int) override;
@@ -34,6 +37,7 @@ public:
     double compute_vector(int i) override;
 
 private:
+    bool restored_ = false;  //- restart() restored this fix (LIGGGHTS clears recent_restart before setup)
     void measure();
 
     LAMMPS_NS::NeighList* list_ = nullptr;

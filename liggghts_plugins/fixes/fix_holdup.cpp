@@ -1,6 +1,7 @@
 #include "fixes/fix_holdup.h"
 
 #include "common/argument_reader.h"
+#include "common/restart_clock.h"
 #include "common/resumed_run.h"
 #include "measure/sphere_slice.h"
 
@@ -96,19 +97,26 @@ FixHoldup::FixHoldup(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg)
     size_vector = static_cast<int>(holdUp_.size());
     global_freq = nevery;
     extvector = 0;
-    restart_global = 1;  // no state, but the CSV file is continued on a restart
+    restart_global = 1;  // the clock, and the CSV file continued on a restart
 }
 
 void FixHoldup::write_restart(FILE* fp)
 {
     if (comm->me != 0) return;
-    const double marker = 1.0;
-    const int size = sizeof marker;
+    // a version (restart files written before the clock was kept hold 1.0 alone), then the clock
+    const SavedClock clock = clockNow(*update);
+    const double state[3] = {2.0, clock.time, clock.step};
+    const int size = sizeof state;
     std::fwrite(&size, sizeof(int), 1, fp);
-    std::fwrite(&marker, sizeof(double), 1, fp);
+    std::fwrite(state, sizeof(double), 3, fp);
 }
 
-void FixHoldup::restart(char*) {}
+void FixHoldup::restart(char* buf)
+{
+    restored_ = true;
+    const double* state = reinterpret_cast<const double*>(buf);
+    if (state[0] == 2.0) restoreClock(*update, SavedClock{state[1], state[2]});
+}
 
 int FixHoldup::setmask()
 {
@@ -125,7 +133,7 @@ void FixHoldup::setup(int)
     if (!csv_.begun())
     {
         // a resumed run keeps the earlier rows of its CSV file
-        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart, *input), update->get_cur_time());
+        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time());
         if (!problem.empty()) error->all(FLERR, ("fix bedflow/holdup (id " + std::string(id) + "): " + problem).c_str());
     }
     evaluate();

@@ -115,10 +115,12 @@ void FixHoldupGrid::write()
     for (int d = 0; d < 3; ++d) h[d] = (hi[d] - lo[d]) / n_[d];
     const double cellVolume = h[0] * h[1] * h[2];
     const std::string path = folder_ + "/holdup_" + std::to_string(static_cast<long>(update->ntimestep)) + ".vtk";
-    std::FILE* f = std::fopen(path.c_str(), "w");
+    // written under another name and renamed when whole: an interrupted run leaves no half file
+    const std::string partial = path + ".partial";
+    std::FILE* f = std::fopen(partial.c_str(), "w");
     if (!f)
     {
-        error->one(FLERR, (std::string(styleName) + " (id " + id + "): cannot write " + path).c_str());
+        error->one(FLERR, (std::string(styleName) + " (id " + id + "): cannot write " + partial).c_str());
         return;
     }
     std::fprintf(f, "# vtk DataFile Version 3.0\nbedflow hold-up [vol %%] of group %s at t = %.9g s\nASCII\n"
@@ -127,7 +129,9 @@ void FixHoldupGrid::write()
                  group->names[igroup], update->get_cur_time(), n_[0] + 1, n_[1] + 1, n_[2] + 1, lo[0], lo[1], lo[2], h[0],
                  h[1], h[2], cells);
     for (std::size_t k = 0; k < cells; ++k) std::fprintf(f, "%.9g\n", 100.0 * total[k] / cellVolume);
-    std::fclose(f);
+    const bool written = std::ferror(f) == 0;
+    if (std::fclose(f) != 0 || !written || std::rename(partial.c_str(), path.c_str()) != 0)
+        error->one(FLERR, (std::string(styleName) + " (id " + id + "): cannot write " + path).c_str());
 }
 
 }  // namespace bedflow

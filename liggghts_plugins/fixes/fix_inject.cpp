@@ -2,6 +2,7 @@
 
 #include "bed/static_obstacle.h"
 #include "common/argument_reader.h"
+#include "common/restart_clock.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -145,6 +146,8 @@ void FixInject::write_restart(FILE* fp)
     out << std::hexfloat << count_ << ' ' << mass_ << ' ' << unplaced_ << ' ' << pending_.size();
     for (double d : pending_) out << ' ' << d;
     out << ' ' << random_;
+    const SavedClock clock = clockNow(*update);
+    out << " clock " << clock.time << ' ' << clock.step;
     const std::string text = out.str();
     if (comm->me != 0) return;
     const int size = static_cast<int>(text.size() + 1);
@@ -163,6 +166,14 @@ void FixInject::restart(char* buf)
     for (std::size_t k = 0; k < nPending && in; ++k) pending_.push_back(readDouble(in));
     in >> random_;
     if (!in) error->all(FLERR, (std::string(styleName) + " (id " + id + "): the restart file's injection state is unreadable").c_str());
+    std::string word;
+    if (in >> word && word == "clock")  // restart files written before the clock was kept have none
+    {
+        SavedClock clock;
+        clock.time = readDouble(in);
+        clock.step = readDouble(in);
+        restoreClock(*update, clock);
+    }
 }
 
 int FixInject::setmask()

@@ -79,6 +79,7 @@ void FixMassBalance::write_restart(FILE* fp)
 
 void FixMassBalance::restart(char* buf)
 {
+    restored_ = true;
     const double* state = reinterpret_cast<const double*>(buf);
     escapedMass_ = state[0];
     escapedCount_ = static_cast<long>(state[1]);
@@ -99,7 +100,7 @@ void FixMassBalance::setup(int)
     if (!csv_.begun())
     {
         // a resumed run keeps the earlier rows of its CSV file
-        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart, *input), update->get_cur_time());
+        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time());
         if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
     }
     evaluate();

@@ -45,6 +45,7 @@ public:
     void restart(char* buf) override;
 
 private:
+    bool restored_ = false;  //- restart() restored this fix (LIGGGHTS clears recent_restart before setup)
     void removeEscaped();
     void evaluate();
 

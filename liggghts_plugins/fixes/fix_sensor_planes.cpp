@@ -1,9 +1,13 @@
 #include "fixes/fix_sensor_planes.h"
 
 #include "common/argument_reader.h"
+#include "common/restart_clock.h"
+#include "common/resumed_run.h"
 
 #include "atom.h"
 #include "comm.h"
+#include "error.h"
+#include "input.h"
 #include "update.h"
 
 #include <mpi.h>
@@ -44,12 +48,58 @@ FixSensorPlanes::FixSensorPlanes(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
     if (!(lower_ < upper_))
         args.fail("lower", csvNumber(lower_), "a height below the upper plane (" + csvNumber(upper_) + " m)");
     if (path_.empty()) args.failMessage("keyword 'file' is required (CSV output path)");
-    const std::string problem = csv_.open(comm->me, path_, "id,t_upper[s],t_lower[s],passing_time[s]");
+    const std::string problem = csv_.prepare(comm->me, path_, "id,t_upper[s],t_lower[s],passing_time[s]");
     if (!problem.empty()) args.fail("file", path_, "a writable path (" + problem + ")");
     vector_flag = 1;
     size_vector = 2;
     global_freq = 1;
     extvector = 0;
+    restart_global = 1;  // the crossings so far and the clock: a restart continues them
+}
+
+void FixSensorPlanes::write_restart(FILE* fp)
+{
+    // LIGGGHTS calls this on every rank: the state written holds every crossing so far
+    collect();
+    if (comm->me != 0) return;
+    // doubles: the clock, the upper crossings (tag, time), the passing times (tag, time)
+    const SavedClock clock = clockNow(*update);
+    std::vector<double> state = {clock.time, clock.step, static_cast<double>(upperTimes_.size())};
+    for (const auto& [tag, t] : upperTimes_) state.insert(state.end(), {static_cast<double>(tag), t});
+    state.push_back(static_cast<double>(passed_.size()));
+    for (const auto& [tag, t] : passed_) state.insert(state.end(), {static_cast<double>(tag), t});
+    const int size = static_cast<int>(state.size() * sizeof(double));
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(state.data(), sizeof(double), state.size(), fp);
+}
+
+void FixSensorPlanes::restart(char* buf)
+{
+    const double* state = reinterpret_cast<const double*>(buf);
+    restoreClock(*update, SavedClock{state[0], state[1]});
+    std::size_t k = 2;
+    upperTimes_.clear();
+    passed_.clear();
+    const long nUpper = static_cast<long>(state[k++]);
+    for (long n = 0; n < nUpper; ++n, k += 2) upperTimes_.emplace(static_cast<long>(state[k]), state[k + 1]);
+    const long nPassed = static_cast<long>(state[k++]);
+    for (long n = 0; n < nPassed; ++n, k += 2) passed_.emplace(static_cast<long>(state[k]), state[k + 1]);
+    restored_ = true;
+    if (comm->me != 0) upperTimes_.clear(), passed_.clear();  // rank 0 collects
+}
+
+void FixSensorPlanes::setup(int)
+{
+    if (csv_.begun()) return;
+    // a resumed run keeps the rows written before its restart file
+    const bool resume = bedflow::continuesEarlierRun(recent_restart || restored_, *input);
+    if (resume && !restored_)
+        error->all(FLERR, (std::string(styleName) + " (id " + id + "): the run resumes (bedflowResume is defined), but "
+                           "the restart file holds no state of this fix: its crossings so far are unknown").c_str());
+    std::size_t rows = passed_.size();
+    MPI_Bcast(&rows, sizeof rows, MPI_BYTE, 0, world);
+    const std::string problem = csv_.beginKeepingRows(resume, rows);
+    if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
 }
 
 int FixSensorPlanes::setmask()

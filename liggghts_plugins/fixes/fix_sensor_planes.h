@@ -8,7 +8,9 @@
 // integrators.  Writes PATH (CSV), a row per particle once it has crossed
 // both planes: id,t_upper[s],t_lower[s],passing_time[s]
 // (events are collected on rank 0 every N steps, default 100, and at the
-// end of each run).
+// end of each run).  A run resumed from a restart file (read_restart, then
+// this fix with the same ID) continues the crossings and keeps the rows
+// written before it.
 #ifndef BEDFLOW_FIX_SENSOR_PLANES_H
 #define BEDFLOW_FIX_SENSOR_PLANES_H
 
@@ -29,6 +31,9 @@ public:
     FixSensorPlanes(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
 
     int setmask() override;
+    void write_restart(FILE* fp) override;
+    void restart(char* buf) override;
+    void setup(int) override;
     void post_integrate() override;
     void end_of_step() override;
     void post_run() override;
@@ -45,6 +50,7 @@ private:
     std::vector<double> events_;          //- local: tag, plane (1 upper, 0 lower), time
     std::map<long, double> upperTimes_;   //- rank 0: first upper crossing per tag
     std::map<long, double> passed_;       //- rank 0: passing time per tag (written)
+    bool restored_ = false;               //- the state came from a restart file
 };
 
 }  // namespace bedflow

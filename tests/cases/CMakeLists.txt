@@ -44,7 +44,7 @@ set_tests_properties(case.coupling.badInput PROPERTIES LABELS "case" TIMEOUT 300
 # steps; a writeInterval the steps cannot land on is refused
 add_test(NAME case.coupling.gasStep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gas_step.sh ${CASE_WORK}/gasStep)
-set_tests_properties(case.coupling.gasStep PROPERTIES LABELS "case" TIMEOUT 300)
+set_tests_properties(case.coupling.gasStep PROPERTIES LABELS "case;parallel" TIMEOUT 300)
 
 # Coupled settling (demPimpleFoam hosting LIGGGHTS): terminal velocity against
 # Schiller-Naumann (the tutorial's own check), exact momentum exchange, and 1

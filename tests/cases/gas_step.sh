@@ -7,23 +7,37 @@
 # times (writeInterval 0.0105, not a multiple of the step) and on the end
 # time; a run resumed from t = 0.0105 takes the same steps and ends with the
 # same gas velocity (relative 1e-8: a consistency check, as the fixed-step
-# restart tests). Then a writeInterval that is no whole number of DEM steps
-# is refused.
+# restart tests); the same run on 2 ranks (the Courant number reduced over
+# both) takes the same steps and follows the same trajectory (relative
+# 1e-8, as the fixed-step rank tests). Then a writeInterval that is no whole
+# number of DEM steps is refused.
 #   gas_step.sh <scratch folder>
 here="$(cd "$(dirname "$0")" && pwd)"
 export BEDFLOW_DIR="$(cd "$here/../.." && pwd)"
 [ -n "${WM_PROJECT_DIR:-}" ] || . "$BEDFLOW_DIR/etc/bashrc"
 set -uo pipefail
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work="$1"; rm -rf "$work"; mkdir -p "$work"
 cp -r "$BEDFLOW_DIR/tutorials/validation/settling" "$work/settling"
 cd "$work/settling"
 ./settling.py make base 0.388e-3 0.3 SchillerNaumann 0.01 divided 2 > /dev/null || exit 1
-cd runs/base
-blockMesh > log.blockMesh 2>&1 || exit 1
-sed -i 's/^adjustTimeStep .*/adjustTimeStep  yes;\nmaxCo           0.003;\nmaxDeltaT       0.001;/;
-        s/^endTime .*/endTime         0.05;/; s/^writeInterval .*/writeInterval   0.0105;/' system/controlDict
-demPimpleFoam > log 2>&1 || { echo "FAIL: demPimpleFoam with adjustTimeStep yes"; tail -20 log; exit 1; }
-cd ..
+./settling.py make np2 0.388e-3 0.3 SchillerNaumann 0.01 divided 2 2 > /dev/null || exit 1
+cd runs
+for run in base np2; do
+    (
+        cd $run
+        blockMesh > log.blockMesh 2>&1 || exit 1
+        sed -i 's/^adjustTimeStep .*/adjustTimeStep  yes;\nmaxCo           0.003;\nmaxDeltaT       0.001;/;
+                s/^endTime .*/endTime         0.05;/; s/^writeInterval .*/writeInterval   0.0105;/' system/controlDict
+        if [ $run = np2 ]; then
+            decomposePar > log.decomposePar 2>&1 || exit 1
+            mpirun -np 2 --oversubscribe demPimpleFoam -parallel > log 2>&1 \
+                || { echo "FAIL: demPimpleFoam with adjustTimeStep yes on 2 ranks"; tail -20 log; exit 1; }
+        else
+            demPimpleFoam > log 2>&1 || { echo "FAIL: demPimpleFoam with adjustTimeStep yes"; tail -20 log; exit 1; }
+        fi
+    ) || exit 1
+done
 rm -rf resumed && cp -r base resumed && (cd resumed && rm -rf 0.021 0.0315 0.042 0.05 && demPimpleFoam > log 2>&1) \
     || { echo "FAIL: the resumed run"; tail -20 resumed/log; exit 1; }
 /usr/bin/python3 - <<'PY'
@@ -73,10 +87,16 @@ rel = max(abs(x - y) for x, y in zip(a, b)) / max(abs(x) for x in a)
 print("gas velocity at t = 0.042, resumed vs uninterrupted: relative %.3g (bound 1e-8)" % rel)
 if len(a) != len(b) or rel > 1e-8:
     bad.append("resumed gas velocity differs")
+p = steps("np2/log")
+same2 = [x[1] for x in p] == [x[1] for x in s]
+print("on 2 ranks: %d steps, the same DEM steps per CFD step as on one: %s" % (len(p), same2))
+if not same2:
+    bad.append("2 ranks took other steps")
 if bad:
     print("FAIL: " + "; ".join(bad)); sys.exit(1)
 PY
 [ $? -eq 0 ] || exit 1
+/usr/bin/python3 "$here/check_coupling.py" trajectories base np2 1e-8 || { echo "FAIL: 2 ranks left the 1-rank trajectory"; exit 1; }
 # a writeInterval that the steps cannot land on
 rm -rf refused && cp -r base refused && cd refused && rm -rf 0.0* restart
 sed -i 's/^writeInterval .*/writeInterval   0.010005;/' system/controlDict

@@ -98,6 +98,12 @@ bedflow_reuse_bed(case.packedBed.restart case2-smoke)
 add_test(NAME case.packedBed.restart.np2
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/packedbed_restart.sh ${CASE_WORK}/packedBed/restart-np2 -np 2)
 set_tests_properties(case.packedBed.restart.np2 PROPERTIES LABELS "case;parallel" TIMEOUT 900)
+# the same with the static bed and the gas on its own step, on 2 ranks
+add_test(NAME case.packedBed.restart.staticBedGasStep.np2
+         COMMAND ${CMAKE_COMMAND} -E env BEDFLOW_BED=static BEDFLOW_GAS_STEP=courant
+                 bash ${CMAKE_CURRENT_LIST_DIR}/packedbed_restart.sh ${CASE_WORK}/packedBed/restart-fast-np2 -np 2)
+set_tests_properties(case.packedBed.restart.staticBedGasStep.np2 PROPERTIES LABELS "case;parallel" TIMEOUT 900)
+bedflow_reuse_bed(case.packedBed.restart.staticBedGasStep.np2 case2-smoke)
 
 # SIGINT at three moments (possibly while a time is written) and --resume:
 # rows before each resume point byte for byte, later rows within 1e-8

@@ -26,18 +26,38 @@ endif()
 set(LG_CASES ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 set(LG_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 
-# bedflow_lg_case(<name> <script.py> [PARALLEL] ARGS ...)
+# bedflow_lg_case(<name> <script.py> [PARALLEL] [ASAN] [VALGRIND] ARGS ...)
+# ASAN: also as liggghts_plugins.asan.<name>, run by the sanitized driver;
+# VALGRIND: also as liggghts_plugins.valgrind.<name> (label long), run under
+# valgrind's memcheck (demcase.py fails the test on any report of either)
 function(bedflow_lg_case name script)
-  cmake_parse_arguments(C "PARALLEL" "" "ARGS" ${ARGN})
-  add_test(NAME liggghts_plugins.case.${name}
-    COMMAND ${BEDFLOW_PYTHON3} ${LG_CASES}/${script}
-            $<TARGET_FILE:liggghts-bedflow> ${LG_SCRATCH}/${name} ${C_ARGS})
+  cmake_parse_arguments(C "PARALLEL;ASAN;VALGRIND" "" "ARGS" ${ARGN})
   set(labels case)
   if(C_PARALLEL)
     list(APPEND labels parallel)
   endif()
+  add_test(NAME liggghts_plugins.case.${name}
+    COMMAND ${BEDFLOW_PYTHON3} ${LG_CASES}/${script}
+            $<TARGET_FILE:liggghts-bedflow> ${LG_SCRATCH}/${name} ${C_ARGS})
   set_tests_properties(liggghts_plugins.case.${name} PROPERTIES
     LABELS "${labels}" TIMEOUT 300)
+  if(C_ASAN)
+    add_test(NAME liggghts_plugins.asan.${name}
+      COMMAND ${BEDFLOW_PYTHON3} ${LG_CASES}/${script}
+              $<TARGET_FILE:liggghts-bedflow-asan> ${LG_SCRATCH}/asan/${name} ${C_ARGS})
+    # leaks: Open MPI's own allocations at exit are not bedflow's
+    set_tests_properties(liggghts_plugins.asan.${name} PROPERTIES
+      LABELS "${labels};asan" TIMEOUT 300
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endif()
+  if(C_VALGRIND)
+    add_test(NAME liggghts_plugins.valgrind.${name}
+      COMMAND ${BEDFLOW_PYTHON3} ${LG_CASES}/${script}
+              ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_liggghts.sh ${LG_SCRATCH}/valgrind/${name} ${C_ARGS})
+    set_tests_properties(liggghts_plugins.valgrind.${name} PROPERTIES
+      LABELS "${labels};long" TIMEOUT 1800
+      ENVIRONMENT "BEDFLOW_VALGRIND_EXE=$<TARGET_FILE:liggghts-bedflow>")
+  endif()
 endfunction()
 
 # Restitution and contact duration of single impacts vs the exact solution
@@ -79,7 +99,7 @@ bedflow_lg_case(advisor_refuses_stiff_spring check_error.py ARGS --script study_
 # the bad value and what is allowed.
 set(bad_base --script bad_input.in --var K=4000 --var dt=1e-7)
 function(bedflow_bad_input name line)
-  bedflow_lg_case(bad_input_${name} check_error.py ARGS ${bad_base} --line "${line}" ${ARGN})
+  bedflow_lg_case(bad_input_${name} check_error.py ASAN VALGRIND ARGS ${bad_base} --line "${line}" ${ARGN})
 endfunction()
 bedflow_lg_case(bad_input_voigt_negative_kn check_error.py ARGS --script bad_input.in
   --var K=-5 --var e=0.5 --var dt=1e-7 --line=
@@ -148,10 +168,10 @@ bedflow_lg_case(drop_restitution_092 check_drop.py
 # basis); sensor-plane times of free falls; injection at a count rate or a
 # mass flow, continuous or in batches, within one particle of rate x time,
 # with an exact mass balance and hold-up checked against the positions.
-bedflow_lg_case(holdup_known_placements check_placements.py)
-bedflow_lg_case(sensor_planes_free_fall check_sensors.py)
+bedflow_lg_case(holdup_known_placements check_placements.py ASAN VALGRIND)
+bedflow_lg_case(sensor_planes_free_fall check_sensors.py ASAN VALGRIND)
 bedflow_lg_case(inject_count_continuous check_inject.py ARGS --kind count_rate --rate 3000)
-bedflow_lg_case(inject_count_batches check_inject.py ARGS --kind count_rate --rate 3000 --every 0.02)
+bedflow_lg_case(inject_count_batches check_inject.py ASAN VALGRIND ARGS --kind count_rate --rate 3000 --every 0.02)
 bedflow_lg_case(inject_mass_continuous check_inject.py ARGS --kind mass_rate --rate 5e-4)
 bedflow_lg_case(inject_mass_batches check_inject.py ARGS --kind mass_rate --rate 5e-4 --every 0.025)
 
@@ -189,7 +209,7 @@ bedflow_bad_input(massbalance_outlet_side "fix m fines bedflow/massbalance every
   --var e=0.5 --expect "keyword 'outlet' has value 'sideways'" --expect "allowed: above|below")
 
 # Rolling resistance M_r = 3/8 alpha r_c |F_n|: deceleration of a rolling sphere
-bedflow_lg_case(rolling_contact_circle_deceleration check_rolling.py)
+bedflow_lg_case(rolling_contact_circle_deceleration check_rolling.py ASAN VALGRIND)
 bedflow_bad_input(rolling_negative_alpha "fix rf all property/global coefficientRollingFriction peratomtypepair 2 -0.1 0.7 0.7 0.7\npair_style gran model voigt tangential history rolling_friction contact_circle\npair_coeff * *"
   --var e=0.5 --expect "rolling_friction contact_circle: property 'coefficientRollingFriction' of type pair (1,1) is -0.1"
   --expect "allowed: alpha >= 0")
@@ -221,9 +241,9 @@ bedflow_bad_input(advisor_gas_missing_viscosity "fix adv all bedflow/advisor gas
 # The static bed (beads outside the atoms) moves a fine dropped through it
 # as the frozen-atom bed does: within 1e-9 m over five contacts, also with
 # rolling resistance and on 2 ranks
-bedflow_lg_case(static_bed_same_trajectory check_static_bed.py PARALLEL)
+bedflow_lg_case(static_bed_same_trajectory check_static_bed.py PARALLEL ASAN)
 # Frozen-frozen pairs stay out of the neighbour lists (and in with exclude_pairs no)
-bedflow_lg_case(frozen_pairs_excluded check_frozen_pairs.py)
+bedflow_lg_case(frozen_pairs_excluded check_frozen_pairs.py ASAN VALGRIND)
 # ... and frozen atoms out of the mesh walls' neighbour lists
 bedflow_lg_case(frozen_wall_excluded check_frozen_wall.py)
 # ... and the bed beads that touch no mobile particle out of the pair's list,
@@ -238,6 +258,12 @@ bedflow_bad_input(advisor_counts_no_tension_contact "fix bedfix bed bedflow/froz
 bedflow_bad_input(advisor_passes_tension_contact "fix bedfix bed bedflow/frozen\nfix adv all bedflow/advisor impact_speed 1"
   --var e=0.5 --var dt=4.8e-7 --must-run --expect "21.7" --forbid "REFUSED")
 bedflow_lg_case(sensor_planes_free_fall_2ranks check_sensors.py PARALLEL ARGS 2)
+
+# A LIGGGHTS run restarted on its own (read_restart) continues the clock,
+# the injection and every output: sensor, contact-force and hold-up tables
+# byte-identical to the uninterrupted run's (1 and 2 ranks)
+bedflow_lg_case(outputs_continue_after_read_restart check_outputs_resume.py ASAN VALGRIND)
+bedflow_lg_case(outputs_continue_after_read_restart_2ranks check_outputs_resume.py PARALLEL ARGS 2)
 
 # A rank-local LIGGGHTS error (Error::one, then MPI_Abort) reaches a piped
 # screen: stdio is flushed before the abort (without it the message was lost)

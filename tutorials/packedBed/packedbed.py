@@ -451,9 +451,11 @@ def setup(case, mode, mesh="ogrid", rotation="on", bed_model="frozen"):
           f"flowRate        {flow:.6g};   // gas flow [m3/s]: u_f {c['uf']} m/s x the column area"]
     of += [f"tap{k}            {z:.6g};" for k, z in enumerate(taps)]
     if gas_step == "courant":
-        # the taps sampled every 0.002 s of simulated time (the steps vary)
+        # the taps sampled every 0.002 s of simulated time (the steps vary);
+        # the few steps of a smoke run every fixed step's worth
+        every = 0.002 if mode != "smoke" else m["cfdDt"]
         of += ["adjustTimeStep  yes;   // BEDFLOW_GAS_STEP=courant", f"maxCo           {max_co:g};",
-               "maxDeltaT       0.002;", "sampleControl   runTime;", "sampleInterval  0.002;"]
+               "maxDeltaT       0.002;", "sampleControl   runTime;", f"sampleInterval  {every:g};"]
     else:
         of += ["adjustTimeStep  no;", "sampleControl   timeStep;", f"sampleInterval  {sample};"]
     (here / "system" / "runParameters").write_text("\n".join(of) + "\n")

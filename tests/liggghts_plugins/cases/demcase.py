@@ -4,6 +4,7 @@ spring-dashpot impact used as references (written here, independently of the
 C++ kernel in liggghts_plugins/contact/voigt_law.h)."""
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -33,9 +34,17 @@ def run_liggghts(exe, scratch, script, variables, nprocs=1, expect_failure=False
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
     proc = subprocess.run(cmd, cwd=scratch, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          env=env, timeout=600)
+                          env=env, timeout=1800)
     output = proc.stdout.decode("utf-8", errors="replace")
-    failed = proc.returncode != 0 or "ERROR" in output
+    # the sanitized driver (liggghts-bedflow-asan): any report fails the
+    # test, also where the input is meant to be refused
+    # and valgrind's memcheck (valgrind_liggghts.sh)
+    if "ERROR: AddressSanitizer" in output or "runtime error:" in output or \
+            re.search(r"ERROR SUMMARY: [1-9]", output):
+        sys.stdout.write(output[-6000:])
+        raise SystemExit("FAIL: a sanitizer report from %s" % " ".join(cmd))
+    own = "\n".join(l for l in output.splitlines() if not re.match(r"==\d+==", l))  # without valgrind's lines
+    failed = proc.returncode != 0 or "ERROR" in own
     if failed and not expect_failure:
         sys.stdout.write(output[-4000:])
         raise SystemExit("FAIL: %s exited with %d" % (" ".join(cmd), proc.returncode))
