@@ -17,7 +17,7 @@ Prints per run `static_bed_cost CASE BED: beads=.. fines=.. steps=..
 us_per_step=..`, then the ratios: case 1 / case 2 per bed model (goal for
 the static bed: <= 1.3) and frozen / static per case.
 
-usage: bench/liggghts/static_bed_cost.py [--fines N] [--steps S] [--repeat R]
+usage: bench/liggghts/static_bed_cost.py [--fines N] [--steps S] [--repeat R] [--skin M]
 """
 import argparse
 import math
@@ -106,7 +106,7 @@ newton          off
 communicate     single vel yes
 units           si
 read_data       {data}
-neighbor        0.001 bin
+neighbor        {skin} bin
 neigh_modify    delay 0 every 10 check yes
 fix             kn all property/global kn peratomtypepair 4 {kn}
 fix             cor all property/global coefficientRestitution peratomtypepair 4 {e}
@@ -136,6 +136,9 @@ def main():
     p.add_argument("--steps", type=int, default=2000)
     p.add_argument("--repeat", type=int, default=2)
     p.add_argument("--keep", action="store_true", help="keep the runs' folder (printed)")
+    p.add_argument("--skin", type=float, default=0.001,
+                   help="LIGGGHTS' neighbour skin [m] (the packed-bed cases': 0.001); the static bed's candidate "
+                        "beads lie within it too")
     a = p.parse_args()
     exe = os.environ.get("LIGGGHTS_BEDFLOW", os.path.join(HERE, "..", "..", "platforms", "bin", "liggghts-bedflow"))
     work = tempfile.mkdtemp()
@@ -158,7 +161,7 @@ def main():
                 text = INPUT.format(
                     data="frozen.data" if bed == "frozen" else "fines.data",
                     kn=" ".join([repr(kf)] * 16), e=" ".join(["0.5"] * 16), mu=" ".join(["0.7"] * 16),
-                    dt=repr(dt), rwall=R_COL, steps=a.steps,
+                    dt=repr(dt), rwall=R_COL, steps=a.steps, skin=repr(a.skin),
                     bedfix="fix bed bed bedflow/frozen" if bed == "frozen" else
                     "fix bed fines bedflow/staticbed file bed.data model voigt tangential history")
                 with open(os.path.join(folder, "in.%s" % bed), "w") as f:
