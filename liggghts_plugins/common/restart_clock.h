@@ -24,8 +24,9 @@ inline SavedClock clockNow(const LAMMPS_NS::Update& update)
     return {update.get_cur_time(), static_cast<double>(update.ntimestep)};
 }
 
-//- Sets the clock to the saved time when it stands at the saved step (a
-//  script that reset the step count keeps its own). Right after
+//- Sets the clock to the saved time when it stands at the saved step
+//  (LIGGGHTS refuses reset_timestep while a restart file's fix states wait
+//  for their fixes, so a later reset_timestep counts on from this time). Right after
 //  read_restart the clock may read the right time from step x dt, but the
 //  next run's set-up makes the step its origin (Integrate::init) and the
 //  time 0: it is the origin that is set here.

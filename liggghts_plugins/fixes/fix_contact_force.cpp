@@ -3,6 +3,7 @@
 #include "common/argument_reader.h"
 #include "common/restart_clock.h"
 #include "common/resumed_run.h"
+#include "common/shared_problem.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -45,7 +46,7 @@ FixContactForce::FixContactForce(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
     }
     if (nevery <= 0) args.failMessage("keyword 'every' is required (output interval in steps, >= 1)");
     if (path_.empty()) args.failMessage("keyword 'file' is required (CSV output path)");
-    const std::string problem = csv_.prepare(comm->me, path_, "time[s],Fx[N],Fy[N],Fz[N],F[N],contacts");
+    const std::string problem = bedflow::sharedProblem(csv_.prepare(comm->me, path_, "time[s],Fx[N],Fy[N],Fz[N],F[N],contacts"), world);
     if (!problem.empty()) args.fail("file", path_, "a writable path (" + problem + ")");
     vector_flag = 1;
     size_vector = 5;
@@ -106,7 +107,7 @@ void FixContactForce::setup(int)
     if (!csv_.begun())
     {
         // a resumed run keeps the rows before its restart time
-        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time());
+        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time()), world);
         if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
     }
     measure();

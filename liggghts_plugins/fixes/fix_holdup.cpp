@@ -3,6 +3,7 @@
 #include "common/argument_reader.h"
 #include "common/restart_clock.h"
 #include "common/resumed_run.h"
+#include "common/shared_problem.h"
 #include "measure/sphere_slice.h"
 
 #include "atom.h"
@@ -89,7 +90,7 @@ FixHoldup::FixHoldup(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg)
     std::string header = "time[s]";
     for (std::size_t k = 1; k < edges_.size(); ++k)
         header += ",band" + std::to_string(k) + "_" + csvNumber(edges_[k - 1]) + "_" + csvNumber(edges_[k]) + "[vol%]";
-    const std::string problem = csv_.prepare(comm->me, path_, header);
+    const std::string problem = bedflow::sharedProblem(csv_.prepare(comm->me, path_, header), world);
     if (!problem.empty()) args.fail("file", path_, "a writable path (" + problem + ")");
 
     holdUp_.assign(edges_.size() - 1, 0.0);
@@ -133,7 +134,7 @@ void FixHoldup::setup(int)
     if (!csv_.begun())
     {
         // a resumed run keeps the earlier rows of its CSV file
-        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time());
+        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time()), world);
         if (!problem.empty()) error->all(FLERR, ("fix bedflow/holdup (id " + std::string(id) + "): " + problem).c_str());
     }
     evaluate();

@@ -3,6 +3,7 @@
 #include "advisor/injection_source.h"
 #include "common/argument_reader.h"
 #include "common/resumed_run.h"
+#include "common/shared_problem.h"
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -57,8 +58,8 @@ FixMassBalance::FixMassBalance(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
     }
     if (nevery <= 0) args.failMessage("keyword 'every' is required (output interval in steps, >= 1)");
     if (path_.empty()) args.failMessage("keyword 'file' is required (CSV output path)");
-    const std::string problem = csv_.prepare(comm->me, path_,
-        "time[s],injected[kg],inBed[kg],escaped[kg],present[kg],injectedCount,inBedCount,escapedCount,presentCount");
+    const std::string problem = bedflow::sharedProblem(csv_.prepare(comm->me, path_,
+        "time[s],injected[kg],inBed[kg],escaped[kg],present[kg],injectedCount,inBedCount,escapedCount,presentCount"), world);
     if (!problem.empty()) args.fail("file", path_, "a writable path (" + problem + ")");
     if (outlet_) force_reneighbor = 1, next_reneighbor = -1;
     vector_flag = 1;
@@ -100,7 +101,7 @@ void FixMassBalance::setup(int)
     if (!csv_.begun())
     {
         // a resumed run keeps the earlier rows of its CSV file
-        const std::string problem = csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time());
+        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time()), world);
         if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
     }
     evaluate();

@@ -3,6 +3,7 @@
 #include "common/argument_reader.h"
 #include "common/restart_clock.h"
 #include "common/resumed_run.h"
+#include "common/shared_problem.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -48,7 +49,7 @@ FixSensorPlanes::FixSensorPlanes(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, n
     if (!(lower_ < upper_))
         args.fail("lower", csvNumber(lower_), "a height below the upper plane (" + csvNumber(upper_) + " m)");
     if (path_.empty()) args.failMessage("keyword 'file' is required (CSV output path)");
-    const std::string problem = csv_.prepare(comm->me, path_, "id,t_upper[s],t_lower[s],passing_time[s]");
+    const std::string problem = bedflow::sharedProblem(csv_.prepare(comm->me, path_, "id,t_upper[s],t_lower[s],passing_time[s]"), world);
     if (!problem.empty()) args.fail("file", path_, "a writable path (" + problem + ")");
     vector_flag = 1;
     size_vector = 2;
@@ -98,7 +99,7 @@ void FixSensorPlanes::setup(int)
                            "the restart file holds no state of this fix: its crossings so far are unknown").c_str());
     std::size_t rows = passed_.size();
     MPI_Bcast(&rows, sizeof rows, MPI_BYTE, 0, world);
-    const std::string problem = csv_.beginKeepingRows(resume, rows);
+    const std::string problem = bedflow::sharedProblem(csv_.beginKeepingRows(resume, rows), world);
     if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
 }
 

@@ -1,13 +1,15 @@
 #!/bin/bash
 # A packed-bed run stopped by SIGINT and resumed loses nothing: case 2 in
-# smoke mode to 0.015 s (written every 0.003 s) in one go, and three copies
+# smoke mode to 0.021 s (written every 0.003 s) in one go, and three copies
 # each interrupted with SIGINT (to the whole Allrun process group) 0.05 s
 # after time 0.006, 0.009 or 0.012 is written whole (its DEM restart file,
 # written last, is in place: the samples of that time follow within the
 # next step); in the second the
 # newest time's DEM restart file is then removed, as if the run had stopped
 # while writing it (the resume must start from the time before). Each is
-# resumed with ./Allrun --resume to 0.015 s. For each resumed run,
+# resumed with ./Allrun --resume to 0.021 s (three write intervals after
+# the last stop: with one, a fast run could end before the signal came).
+# For each resumed run,
 # every output table (fines.csv, holdUp.csv, pressureDrop.csv,
 # holdup.raw.csv, massbalance.raw.csv):
 #   - has the uninterrupted run's header and its rows before the resume
@@ -17,7 +19,7 @@
 #     number within 1e-8 of the uninterrupted run's (relative to the
 #     column's largest magnitude; the restart test measures 0 for the
 #     hold-up and 1.5e-12 for U),
-# and the gas velocity at 0.015 s agrees within 1e-8. The resume point is
+# and the gas velocity at 0.021 s agrees within 1e-8. The resume point is
 # the last time written whole (the one with its DEM restart file).
 #   packedbed_interrupt.sh <scratch folder>
 set -euo pipefail
@@ -26,7 +28,7 @@ export BEDFLOW_DIR="$(cd "$here/../.." && pwd)"
 [ -n "${WM_PROJECT_DIR:-}" ] || . "$BEDFLOW_DIR/etc/bashrc"
 work="$1"; shift
 rm -rf "$work"; mkdir -p "$work"
-end=0.015
+end=0.021
 BEDFLOW_END_TIME=$end bash "$here/tutorial.sh" tutorials/packedBed/case2 "$work/whole" --smoke > "$work/log.whole"
 for at in 0.006 0.009 0.012; do
     d="$work/stop$at"

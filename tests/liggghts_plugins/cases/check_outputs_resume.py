@@ -63,6 +63,14 @@ na, nb = atoms(out_whole), atoms(out_resumed)
 print("atoms at the end: %d uninterrupted, %d resumed" % (na, nb))
 if na != nb or na <= 0:
     bad.append("the injection did not continue alike")
+# LIGGGHTS' special messages (a line after one error in five, read from a
+# destroyed string) are off when the version string does not name the
+# PUBLIC edition; the restart file carries that string
+version = open(os.path.join(split, "post", "outputs.restart.%d" % at), "rb").read(4096)
+print("version in the restart file: %s" % ("LIGGGHTS-Public" if b"LIGGGHTS-Public" in version else
+                                          "LIGGGHTS-PUBLIC" if b"LIGGGHTS-PUBLIC" in version else "not found"))
+if b"LIGGGHTS-PUBLIC" in version or b"LIGGGHTS-Public" not in version:
+    bad.append("the version string still names the PUBLIC edition: LIGGGHTS' special messages are on")
 if bad:
     print("FAIL: " + "; ".join(bad))
     sys.exit(1)

@@ -39,8 +39,11 @@ def run_liggghts(exe, scratch, script, variables, nprocs=1, expect_failure=False
     # the sanitized driver (liggghts-bedflow-asan): any report fails the
     # test, also where the input is meant to be refused
     # and valgrind's memcheck (valgrind_liggghts.sh)
-    if "ERROR: AddressSanitizer" in output or "runtime error:" in output or \
-            re.search(r"ERROR SUMMARY: [1-9]", output):
+    # (exit code 99: valgrind_liggghts.sh's --error-exitcode; a run killed
+    # before valgrind's summary still shows its reports)
+    if "ERROR: AddressSanitizer" in output or "runtime error:" in output or proc.returncode == 99 or \
+            re.search(r"ERROR SUMMARY: [1-9]|==\d+== (Invalid (read|write|free)|Conditional jump|Use of uninitialised|"
+                      r"Mismatched free|Source and destination overlap)", output):
         sys.stdout.write(output[-6000:])
         raise SystemExit("FAIL: a sanitizer report from %s" % " ".join(cmd))
     own = "\n".join(l for l in output.splitlines() if not re.match(r"==\d+==", l))  # without valgrind's lines
