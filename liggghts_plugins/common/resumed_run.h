@@ -9,16 +9,15 @@
 namespace bedflow
 {
 
-//- True when LIGGGHTS restored the fix's state from a restart file (pass
-//  recent_restart or a flag the fix's restart() set: LIGGGHTS clears
-//  recent_restart before the fixes' setup), or when the script defines the variable
-//  bedflowResume. demPimpleFoam defines it when it resumes the DEM from a
-//  restart file: there the fixes are made after read_restart and LIGGGHTS
-//  does not mark them restored.
-inline bool continuesEarlierRun(int recentRestart, LAMMPS_NS::Input& input)
+//- True when the fix's restart() ran (pass the flag it set: LIGGGHTS clears
+//  recent_restart before the fixes' setup), or when the script defines the
+//  variable bedflowResume. demPimpleFoam defines it when it resumes the DEM
+//  from a restart file, so that a fix whose state the file lacks (one
+//  written before the fix stored any) continues its table too.
+inline bool continuesEarlierRun(bool restored, LAMMPS_NS::Input& input)
 {
     char name[] = "bedflowResume";
-    return recentRestart || input.variable->find(name) >= 0;
+    return restored || input.variable->find(name) >= 0;
 }
 
 }  // namespace bedflow

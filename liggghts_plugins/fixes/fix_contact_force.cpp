@@ -1,6 +1,7 @@
 #include "fixes/fix_contact_force.h"
 
 #include "common/argument_reader.h"
+#include "common/restart_state.h"
 #include "common/restart_clock.h"
 #include "common/resumed_run.h"
 #include "common/shared_problem.h"
@@ -59,10 +60,7 @@ void FixContactForce::write_restart(FILE* fp)
 {
     if (comm->me != 0) return;
     const SavedClock clock = clockNow(*update);
-    const double state[2] = {clock.time, clock.step};
-    const int size = sizeof state;
-    std::fwrite(&size, sizeof(int), 1, fp);
-    std::fwrite(state, sizeof(double), 2, fp);
+    writeRestartDoubles(fp, {clock.time, clock.step});
 }
 
 void FixContactForce::restart(char* buf)
@@ -107,7 +105,7 @@ void FixContactForce::setup(int)
     if (!csv_.begun())
     {
         // a resumed run keeps the rows before its restart time
-        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time()), world);
+        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(restored_, *input), update->get_cur_time()), world);
         if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
     }
     measure();

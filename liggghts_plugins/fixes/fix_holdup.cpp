@@ -1,6 +1,7 @@
 #include "fixes/fix_holdup.h"
 
 #include "common/argument_reader.h"
+#include "common/restart_state.h"
 #include "common/restart_clock.h"
 #include "common/resumed_run.h"
 #include "common/shared_problem.h"
@@ -106,10 +107,7 @@ void FixHoldup::write_restart(FILE* fp)
     if (comm->me != 0) return;
     // a version (restart files written before the clock was kept hold 1.0 alone), then the clock
     const SavedClock clock = clockNow(*update);
-    const double state[3] = {2.0, clock.time, clock.step};
-    const int size = sizeof state;
-    std::fwrite(&size, sizeof(int), 1, fp);
-    std::fwrite(state, sizeof(double), 3, fp);
+    writeRestartDoubles(fp, {2.0, clock.time, clock.step});
 }
 
 void FixHoldup::restart(char* buf)
@@ -134,7 +132,7 @@ void FixHoldup::setup(int)
     if (!csv_.begun())
     {
         // a resumed run keeps the earlier rows of its CSV file
-        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time()), world);
+        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(restored_, *input), update->get_cur_time()), world);
         if (!problem.empty()) error->all(FLERR, ("fix bedflow/holdup (id " + std::string(id) + "): " + problem).c_str());
     }
     evaluate();

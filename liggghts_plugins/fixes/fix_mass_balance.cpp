@@ -2,6 +2,7 @@
 
 #include "advisor/injection_source.h"
 #include "common/argument_reader.h"
+#include "common/restart_state.h"
 #include "common/resumed_run.h"
 #include "common/shared_problem.h"
 
@@ -72,10 +73,7 @@ FixMassBalance::FixMassBalance(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, nar
 void FixMassBalance::write_restart(FILE* fp)
 {
     if (comm->me != 0) return;
-    const double state[2] = {escapedMass_, static_cast<double>(escapedCount_)};
-    const int size = sizeof state;
-    std::fwrite(&size, sizeof(int), 1, fp);
-    std::fwrite(state, sizeof(double), 2, fp);
+    writeRestartDoubles(fp, {escapedMass_, static_cast<double>(escapedCount_)});
 }
 
 void FixMassBalance::restart(char* buf)
@@ -101,7 +99,7 @@ void FixMassBalance::setup(int)
     if (!csv_.begun())
     {
         // a resumed run keeps the earlier rows of its CSV file
-        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(recent_restart || restored_, *input), update->get_cur_time()), world);
+        const std::string problem = bedflow::sharedProblem(csv_.begin(bedflow::continuesEarlierRun(restored_, *input), update->get_cur_time()), world);
         if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
     }
     evaluate();

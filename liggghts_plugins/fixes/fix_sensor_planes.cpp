@@ -1,6 +1,7 @@
 #include "fixes/fix_sensor_planes.h"
 
 #include "common/argument_reader.h"
+#include "common/restart_state.h"
 #include "common/restart_clock.h"
 #include "common/resumed_run.h"
 #include "common/shared_problem.h"
@@ -69,9 +70,7 @@ void FixSensorPlanes::write_restart(FILE* fp)
     for (const auto& [tag, t] : upperTimes_) state.insert(state.end(), {static_cast<double>(tag), t});
     state.push_back(static_cast<double>(passed_.size()));
     for (const auto& [tag, t] : passed_) state.insert(state.end(), {static_cast<double>(tag), t});
-    const int size = static_cast<int>(state.size() * sizeof(double));
-    std::fwrite(&size, sizeof(int), 1, fp);
-    std::fwrite(state.data(), sizeof(double), state.size(), fp);
+    writeRestartDoubles(fp, state);
 }
 
 void FixSensorPlanes::restart(char* buf)
@@ -93,13 +92,12 @@ void FixSensorPlanes::setup(int)
 {
     if (csv_.begun()) return;
     // a resumed run keeps the rows written before its restart file
-    const bool resume = bedflow::continuesEarlierRun(recent_restart || restored_, *input);
+    const bool resume = bedflow::continuesEarlierRun(restored_, *input);
     if (resume && !restored_)
         error->all(FLERR, (std::string(styleName) + " (id " + id + "): the run resumes (bedflowResume is defined), but "
                            "the restart file holds no state of this fix: its crossings so far are unknown").c_str());
-    std::size_t rows = passed_.size();
-    MPI_Bcast(&rows, sizeof rows, MPI_BYTE, 0, world);
-    const std::string problem = bedflow::sharedProblem(csv_.beginKeepingRows(resume, rows), world);
+    // rank 0 holds the crossings and writes the file
+    const std::string problem = bedflow::sharedProblem(csv_.beginKeepingRows(resume, passed_.size()), world);
     if (!problem.empty()) error->all(FLERR, (std::string(styleName) + " (id " + id + "): " + problem).c_str());
 }
 

@@ -1,6 +1,7 @@
 #include "fixes/fix_static_bed.h"
 
 #include "common/argument_reader.h"
+#include "common/restart_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -446,10 +447,7 @@ double FixStaticBed::compute_vector(int i)
 void FixStaticBed::write_restart(FILE* fp)
 {
     if (comm->me != 0) return;
-    const double list[2] = {static_cast<double>(beadsInFile_), checksum_};
-    const int size = static_cast<int>(sizeof list);
-    std::fwrite(&size, sizeof(int), 1, fp);
-    std::fwrite(list, sizeof list, 1, fp);
+    writeRestartDoubles(fp, {static_cast<double>(beadsInFile_), checksum_});
 }
 
 void FixStaticBed::restart(char* buf)
