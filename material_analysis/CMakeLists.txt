@@ -41,6 +41,7 @@ target_link_libraries(bedflow_material
 set(MATERIAL_ANALYSIS_APP_SOURCES
   app/main.cpp
   app/Plot.cpp
+  app/Outputs.cpp
   app/JcFitCommand.cpp
   app/TensileCommand.cpp
   app/SynthCommand.cpp

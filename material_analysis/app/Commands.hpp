@@ -15,6 +15,13 @@ void addShtb(CLI::App& app);
 void addSensitivity(CLI::App& app);
 void addDimples(CLI::App& app);
 
+//- Where to write the output `path` (named by its command-line `option`
+//- in messages): a staging file that commitOutputs() renames onto it after
+//- the command succeeded, and discardOutputs() removes after an error.
+std::string staged(const std::string& path, const std::string& option);
+void commitOutputs();
+void discardOutputs();
+
 //- Directory part of a path ("" if none), for paths relative to a manifest.
 std::string directoryOf(const std::string& path);
 

@@ -51,7 +51,7 @@ void run(DimpleSettings& s) {
         cx.push_back(x.centroidX);
         cy.push_back(x.centroidY);
     }
-    writeCsv(s.out, {"made by material-analysis dimples from " + s.image + ", scale " + std::to_string(s.options.micrometresPerPixel) +
+    writeCsv(staged(s.out, "--out"), {"made by material-analysis dimples from " + s.image + ", scale " + std::to_string(s.options.micrometresPerPixel) +
                          " um/pixel, threshold " + std::to_string(r.threshold) + (s.options.threshold ? " (given)" : " (Otsu)")},
              {"dimple", "area_pixels", "area_um2", "equivalent_diameter_um", "centroid_x_pixels", "centroid_y_pixels"},
              {&id, &px, &area, &d, &cx, &cy});
@@ -60,7 +60,7 @@ void run(DimpleSettings& s) {
                      {"number_density_per_mm2", r.numberDensity}, {"area_fraction", r.areaFraction},
                      {"left_out_touching_border", r.leftOutAtBorder}, {"left_out_below_min_area", r.leftOutSmall}};
     if (!s.summary.empty()) {
-        std::ofstream out(s.summary);
+        std::ofstream out(staged(s.summary, "--summary"));
         if (!out) throw InputError(s.summary + ": cannot open the file for writing (--summary)");
         out << j.dump(2) << '\n';
     }

@@ -13,6 +13,9 @@
 #include "bedflow/material/ModifiedJohnsonCook.hpp"
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
+#include <map>
+#include <fmt/format.h>
 
 #include <cmath>
 #include <fstream>
@@ -26,6 +29,7 @@ struct JcFitSettings {
     std::string manifest, out, model = "original", strainMeasure = "plastic", belowReference = "clamp", plot;
     double referenceRate = 0, referenceTemperature = 0, meltingTemperature = 0;
     double modulus = 0; //- [MPa], for --strain-measure total
+    bool skipUnitChecks = false;
     JohnsonCookFitOptions options;
 };
 
@@ -34,6 +38,8 @@ std::vector<FlowCurve> readCurves(const JcFitSettings& s, const JohnsonCookRefer
     const std::size_t cFile = manifest.index("file"), cRate = manifest.index("strain_rate"),
                       cTemp = manifest.index("temperature");
     std::vector<FlowCurve> curves;
+    std::map<std::string, std::size_t> seen; // file -> manifest line
+    const std::string skip = " (or --skip-unit-checks if it is right)";
     for (std::size_t r = 0; r < manifest.rows.size(); ++r) {
         const auto& row = manifest.rows[r];
         const std::size_t line = manifest.lines[r];
@@ -45,10 +51,17 @@ std::vector<FlowCurve> readCurves(const JcFitSettings& s, const JohnsonCookRefer
         if (!(c.strainRate > 0))
             throw InputError::atLine(s.manifest, line, "strain_rate", row[cRate], "a strain rate > 0 (1/s)");
         c.temperature = parseFinite(row[cTemp], s.manifest, line, "temperature");
-        if (!(c.temperature > 0 && c.temperature < ref.meltingTemperature))
+        const bool celsius = c.temperature > -273.15 && c.temperature < 60;
+        if (!(c.temperature > 0 && c.temperature < ref.meltingTemperature) || (celsius && !s.skipUnitChecks))
             throw InputError::atLine(s.manifest, line, "temperature", row[cTemp],
                                      "an absolute temperature in K, 0 < T < melting temperature " +
-                                         std::to_string(ref.meltingTemperature) + " K");
+                                         fmt::format("{:g}", ref.meltingTemperature) + " K" +
+                                         (celsius ? fmt::format(": it looks like degrees Celsius ({:g} K?){}",
+                                                                c.temperature + 273.15, c.temperature > 0 ? skip : "")
+                                                  : ""));
+        if (const auto [it, fresh] = seen.emplace(c.name, line); !fresh)
+            throw InputError::atLine(s.manifest, line, "file", c.name,
+                                     "each curve once (it is also on line " + std::to_string(it->second) + ")");
         const std::string path = c.name.front() == '/' ? c.name : directoryOf(s.manifest) + c.name;
         if (!std::ifstream(path))
             throw InputError::atLine(s.manifest, line, "file", c.name,
@@ -63,6 +76,23 @@ std::vector<FlowCurve> readCurves(const JcFitSettings& s, const JohnsonCookRefer
             const auto& e = t.column("true_strain");
             for (std::size_t k = 0; k < e.size(); ++k) c.plasticStrain.push_back(e[k] - c.trueStress[k] / s.modulus);
         }
+        if (!s.skipUnitChecks) {
+            const double eMax = *std::max_element(c.plasticStrain.begin(), c.plasticStrain.end());
+            const double sMax = *std::max_element(c.trueStress.begin(), c.trueStress.end());
+            const std::string strainColumn = s.strainMeasure == "plastic" ? "plastic_strain" : "true_strain";
+            if (eMax > 5)
+                throw InputError::atLine(path, 0, strainColumn, fmt::format("{:g}", eMax),
+                                         "a strain (at most 5): it looks like " +
+                                             std::string(eMax > 1000 ? "microstrain (divide by 1e6)" : "percent (divide by 100)") + skip);
+            if (sMax > 20000)
+                throw InputError::atLine(path, 0, "true_stress_MPa", fmt::format("{:g}", sMax),
+                                         "MPa, at most 20000: it looks like " +
+                                             std::string(sMax > 2e7 ? "Pa (divide by 1e6)" : "kPa (divide by 1000)") + skip);
+        }
+        for (std::size_t k = 0; k < c.trueStress.size(); ++k)
+            if (c.trueStress[k] < 0)
+                throw InputError::atLine(path, 0, "true_stress_MPa", fmt::format("{:g} (data row {})", c.trueStress[k], k + 1),
+                                         "a flow stress >= 0 (a tensile flow curve; a negative one is a sign error)");
         curves.push_back(std::move(c));
     }
     return curves;
@@ -160,7 +190,7 @@ void run(const JcFitSettings& s) {
         j["points"] = mod->summary.points;
         j["curves"] = curvesJson(mod->curves);
     }
-    std::ofstream out(s.out);
+    std::ofstream out(cli::staged(s.out, "--out"));
     if (!out) throw InputError(s.out + ": cannot open the file for writing (--out)");
     out << j.dump(2) << '\n';
 
@@ -213,6 +243,8 @@ void addJcFit(CLI::App& app) {
     sub->add_option("--max-relative-standard-error", s->options.maxRelativeStandardError,
                     "above this a parameter is reported unidentifiable [-]");
     sub->add_option("--plot", s->plot, "draw data and fit into this PNG (needs gnuplot)");
+    sub->add_flag("--skip-unit-checks", s->skipUnitChecks,
+                  "accept curves that look like percent, microstrain, Pa or degrees Celsius");
     sub->callback([s]() { run(*s); });
 }
 

@@ -39,7 +39,7 @@ void plotPng(const std::string& png, const std::string& title, const std::string
     }
     std::ofstream g(script);
     if (!g) throw InputError(script + ": cannot open the file for writing (plot script)");
-    g << "set terminal png size 1000,700\nset output '" << png << "'\n"
+    g << "set terminal png size 1000,700\nset output '" << staged(png, "--plot") << "'\n"
       << "set title '" << title << "' noenhanced\nset xlabel '" << xLabel << "' noenhanced\n"
       << "set ylabel '" << yLabel << "' noenhanced\nset key outside right noenhanced\nset grid\nplot ";
     for (std::size_t i = 0; i < series.size(); ++i)

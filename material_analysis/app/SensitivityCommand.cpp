@@ -55,7 +55,7 @@ void run(const SensitivitySettings& s) {
     for (const auto& v : r.temperatureSensitivity)
         j["temperature_sensitivity"].push_back({{"strain_rate_per_s", v.groupValue}, {"true_strain", v.trueStrain}, {"value_MPa_per_K", v.value}, {"curves", v.curves}});
     j["notes"] = r.notes;
-    std::ofstream out(s.out);
+    std::ofstream out(staged(s.out, "--out"));
     if (!out) throw InputError(s.out + ": cannot open the file for writing (--out)");
     out << j.dump(2) << '\n';
     std::cout << "sensitivity: wrote " << s.out << '\n';

@@ -17,13 +17,13 @@ namespace bedflow::material::cli {
 namespace {
 
 struct ShtbSettings {
-    std::string record, rig, out, summary, signal = "strain", convention = "signed", plot;
-    bool dispersionCorrection = false;
+    std::string record, rig, out, summary, signal = "strain", convention = "signed", plot, alignment = "record";
+    bool dispersionCorrection = false, compressionPositive = false, skipUnitChecks = false;
     ShtbReductionOptions options;
 };
 
 void runShtb(ShtbSettings& s) {
-    const ShtbRig rig = ShtbRig::read(s.rig);
+    const ShtbRig rig = ShtbRig::read(s.rig, !s.skipUnitChecks);
     const auto st = rig.stations(s.rig);
     if (!(s.options.lowPassCutoff >= 0))
         throw InputError::atKey("shtb (command line)", "--low-pass", std::to_string(s.options.lowPassCutoff),
@@ -44,6 +44,9 @@ void runShtb(ShtbSettings& s) {
         strains[g->name] = std::move(x);
     }
     s.options.dispersionCorrection = s.dispersionCorrection;
+    s.options.compressionPositive = s.compressionPositive;
+    s.options.unitChecks = !s.skipUnitChecks;
+    s.options.alignment = s.alignment == "rig" ? Alignment::Rig : s.alignment == "bar-only" ? Alignment::BarOnly : Alignment::Record;
     s.options.convention = s.convention == "study" ? SignConvention::StudyMagnitude : SignConvention::Signed;
     const ShtbReductionResult r = reduceShtb(rig, t.column("time_s"), strains, s.options, s.record);
 
@@ -60,9 +63,13 @@ void runShtb(ShtbSettings& s) {
         "stress_front_face_lowpass_MPa = stress_front_face_MPa low-passed (zero phase) at " +
             std::to_string(s.options.equilibriumCutoff) + " Hz, as used for the equilibrium check",
         "equilibrium_ratio = front/back face force (low-passed); 0 where the back-face force is below 10 % of its peak",
+        "alignment: " + r.alignment + "; distances the waves were shifted by: " + st.far->name + " " +
+            std::to_string(r.alignedDistance.at(st.far->name)) + " m, " + st.near->name + " " +
+            std::to_string(r.alignedDistance.at(st.near->name)) + " m, " + st.output->name + " " +
+            std::to_string(r.alignedDistance.at(st.output->name)) + " m at c above",
         std::string("dispersion correction: ") + (s.dispersionCorrection ? "Pochhammer-Chree first mode" : "off") +
             "; low-pass " + std::to_string(s.options.lowPassCutoff) + " Hz (zero-phase)"};
-    writeCsv(s.out, comments,
+    writeCsv(staged(s.out, "--out"), comments,
              {"time_s", "engineering_strain", "engineering_strain_1wave", "strain_rate_per_s", "strain_rate_1wave_per_s",
               "stress_back_face_MPa", "stress_front_face_MPa", "stress_mean_MPa", "stress_front_face_lowpass_MPa",
               "equilibrium_ratio",
@@ -81,20 +88,28 @@ void runShtb(ShtbSettings& s) {
     j["equilibrium_max_deviation"] = r.equilibriumMaxDeviation;
     j["equilibrium_threshold"] = s.options.equilibriumThreshold;
     j["equilibrated"] = r.equilibrated;
+    j["equilibrium"] = r.equilibrium;
+    j["equilibrium_mean_deviation_bar_only_alignment"] = r.equilibriumBarOnlyDeviation;
+    j["alignment"] = r.alignment;
+    j["rig_distances_m"] = r.rigDistance;
+    j["aligned_distances_m"] = r.alignedDistance;
+    j["wave_speed_from_input_gauges_m_per_s"] = r.recordWaveSpeed;
+    j["reflection_lag_s"] = r.reflectionLag;
+    j["pretrigger_samples"] = r.pretriggerSamples;
     j["gauge_offsets"] = r.gaugeOffset;
     j["gauge_time_shifts_s"] = r.gaugeShift;
     j["gauge_detected_arrivals_s"] = r.gaugeArrival;
     j["max_engineering_strain"] = r.strain.empty() ? 0.0 : *std::max_element(r.strain.begin(), r.strain.end());
     j["warnings"] = r.warnings;
     if (!s.summary.empty()) {
-        std::ofstream out(s.summary);
+        std::ofstream out(staged(s.summary, "--summary"));
         if (!out) throw InputError(s.summary + ": cannot open the file for writing (--summary)");
         out << j.dump(2) << '\n';
     }
     for (const auto& w : r.warnings) std::cerr << "material-analysis shtb: warning: " << w << '\n';
     std::cout << "shtb: wrote " << s.out << " (" << r.time.size() << " rows); mean plastic strain rate "
               << r.meanPlasticStrainRate << " 1/s; equilibrium mean |1 - front/back| " << r.equilibriumMeanDeviation
-              << (r.equilibrated ? " (equilibrated)" : " (NOT equilibrated)") << '\n';
+              << " (" << r.equilibrium << ")" << '\n';
     if (!s.plot.empty())
         plotPng(s.plot, "SHTB " + s.record, "engineering strain [-]", "engineering stress [MPa]",
                 {{"front face E A (eI+eR)/A0, raw", r.strain, r.stressFront, false},
@@ -124,10 +139,10 @@ void runShtbSynth(ShtbSynthSettings& s) {
     const auto st = rig.stations(s.rig);
     std::vector<std::string> comments = rec.provenance;
     comments.push_back("law file: " + s.law + "; rig file: " + s.rig);
-    writeCsv(s.out, comments, {"time_s", st.far->name, st.near->name, st.output->name},
+    writeCsv(staged(s.out, "--out"), comments, {"time_s", st.far->name, st.near->name, st.output->name},
              {&rec.time, &rec.gauges.at(st.far->name), &rec.gauges.at(st.near->name), &rec.gauges.at(st.output->name)});
     if (!s.truth.empty())
-        writeCsv(s.truth, {"what the simulated specimen did (not a measurement): time since impact, strain between the faces, back-face stress"},
+        writeCsv(staged(s.truth, "--truth"), {"what the simulated specimen did (not a measurement): time since impact, strain between the faces, back-face stress"},
                  {"time_s", "engineering_strain", "stress_back_face_MPa", "strain_rate_per_s"},
                  {&rec.truthTime, &rec.truthStrain, &rec.truthStressBack, &rec.truthStrainRate});
     std::cout << "synth shtb: wrote " << s.out << " (" << rec.time.size() << " samples)\n";
@@ -150,6 +165,13 @@ void addShtb(CLI::App& app) {
         ->check(CLI::IsMember({"signed", "study"}));
     sub->add_option("--equilibrium-threshold", s->options.equilibriumThreshold, "mean |1 - front/back| allowed [-]");
     sub->add_option("--plot", s->plot, "draw stress-strain into this PNG (needs gnuplot)");
+    sub->add_option("--alignment", s->alignment,
+                    "record (default: travel times from the pulses), bar-only (from the incident pulse between the "
+                    "input gauges only) or rig (the rig file's distances and c)")
+        ->check(CLI::IsMember({"record", "bar-only", "rig"}));
+    sub->add_flag("--compression-positive", s->compressionPositive, "the channels record compression as positive: negate them");
+    sub->add_flag("--skip-unit-checks", s->skipUnitChecks,
+                  "accept records that look like microstrain, percent or microseconds");
     sub->callback([s]() { runShtb(*s); });
 }
 

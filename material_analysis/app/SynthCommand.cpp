@@ -35,7 +35,7 @@ void runQuasiStatic(QuasiStaticSettings& s) {
     const SyntheticTensileTest t = synthesizeTensileTest(law.law(), s.options);
     std::vector<std::string> comments = t.provenance;
     comments.push_back("law file: " + s.law);
-    writeCsv(s.out, comments, {"engineering_strain", "engineering_stress_MPa"},
+    writeCsv(staged(s.out, "--out"), comments, {"engineering_strain", "engineering_stress_MPa"},
              {&t.engineeringStrain, &t.engineeringStress});
     std::cout << "synth quasi-static: wrote " << s.out << " (" << t.engineeringStrain.size()
               << " points, law UTS " << t.ultimateTensileStrength << " MPa at uniform elongation "

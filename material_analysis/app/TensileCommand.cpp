@@ -73,7 +73,7 @@ void run(TensileSettings& s) {
     j["eco_index_energy_to_necking_MJ_per_m3"] = r.ecoIndexEnergyToNecking;
     j["eco_index_uts_times_uniform_elongation_MJ_per_m3"] = r.ecoIndexUtsTimesUniformElongation;
     if (!s.out.empty()) {
-        std::ofstream out(s.out);
+        std::ofstream out(staged(s.out, "--out"));
         if (!out) throw InputError(s.out + ": cannot open the file for writing (--out)");
         out << j.dump(2) << '\n';
     } else {
@@ -84,10 +84,10 @@ void run(TensileSettings& s) {
                                                 "; plastic_strain = true_strain - true_stress/E, E = " +
                                                 std::to_string(r.elasticModulus) + " MPa"};
     if (!s.trueOut.empty())
-        writeCsv(s.trueOut, comments, {"true_strain", "true_stress_MPa", "plastic_strain", "work_hardening_rate_MPa"},
+        writeCsv(staged(s.trueOut, "--true-out"), comments, {"true_strain", "true_stress_MPa", "plastic_strain", "work_hardening_rate_MPa"},
                  {&r.trueStrain, &r.trueStress, &r.plasticStrain, &r.workHardeningRate});
     if (!s.plasticOut.empty())
-        writeCsv(s.plasticOut, comments, {"plastic_strain", "true_stress_MPa"}, {&r.plasticStrain, &r.trueStress});
+        writeCsv(staged(s.plasticOut, "--plastic-out"), comments, {"plastic_strain", "true_stress_MPa"}, {&r.plasticStrain, &r.trueStress});
     if (!s.plot.empty())
         plotPng(s.plot, "tensile curve " + s.curve, "strain [-]", "stress [MPa]",
                 {{"engineering", e, sig, true}, {"true (to uniform elongation)", r.trueStrain, r.trueStress, false}});

@@ -20,12 +20,16 @@ int main(int argc, char** argv) {
     cli::addSynth(app);
     try {
         app.parse(argc, argv);
+        cli::commitOutputs();
     } catch (const CLI::ParseError& e) {
+        cli::discardOutputs();
         return app.exit(e);
     } catch (const bedflow::material::InputError& e) {
+        cli::discardOutputs();
         std::cerr << "material-analysis: error: " << e.what() << '\n';
         return 2;
     } catch (const std::exception& e) {
+        cli::discardOutputs();
         std::cerr << "material-analysis: error: " << e.what() << '\n';
         return 3;
     }

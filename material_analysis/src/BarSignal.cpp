@@ -116,6 +116,68 @@ double meanOf(const std::vector<double>& x, std::size_t n) {
     return s / n;
 }
 
+Pretrigger findPretrigger(const std::vector<double>& x, std::size_t margin) {
+    Pretrigger p;
+    if (x.size() < 16) return p;
+    std::vector<double> head(x.begin(), x.begin() + 16);
+    std::nth_element(head.begin(), head.begin() + 8, head.end());
+    const double level = head[8];
+    double hs = 0;
+    for (std::size_t k = 0; k < 16; ++k) hs += (x[k] - level) * (x[k] - level);
+    p.headNoise = std::sqrt(hs / 16);
+    for (double v : x) p.headPeak = std::max(p.headPeak, std::abs(v - level));
+    std::vector<double> y(x.size());
+    for (std::size_t k = 0; k < x.size(); ++k) y[k] = x[k] - level;
+    p.start = pulseStart(y);
+    p.end = p.start > margin ? p.start - margin : 0;
+    if (p.end == 0) return p;
+    p.offset = meanOf(x, p.end);
+    double ss = 0;
+    for (std::size_t k = 0; k < p.end; ++k) ss += (x[k] - p.offset) * (x[k] - p.offset);
+    p.noise = std::sqrt(ss / p.end);
+    for (double v : x) p.peak = std::max(p.peak, std::abs(v - p.offset));
+    for (std::size_t k = p.start; k < x.size(); ++k)
+        if (std::abs(x[k] - p.offset) >= 0.5 * p.peak) {
+            p.sign = x[k] > p.offset ? 1 : -1;
+            break;
+        }
+    return p;
+}
+
+double estimateDelay(const std::vector<double>& x, const std::vector<double>& y, std::size_t riseStart,
+                     double expected, double maxDeviation, std::size_t maxWindowEnd) {
+    const std::size_t n = std::min(x.size(), y.size());
+    if (n < 8 || riseStart + 2 >= n) return std::nan("");
+    auto slope = [](const std::vector<double>& v, std::size_t k) { return 0.5 * (v[k + 1] - v[k - 1]); };
+    // The rise: from its start to where |x| first reaches 90 % of its peak
+    // after it, widened by its own length on both sides.
+    double peak = 0;
+    for (std::size_t k = riseStart; k < n; ++k) peak = std::max(peak, std::abs(x[k]));
+    std::size_t top = riseStart;
+    while (top + 1 < n && std::abs(x[top]) < 0.9 * peak) ++top;
+    const std::size_t length = top - riseStart + 5;
+    const std::size_t from = riseStart > length + 1 ? riseStart - length : 1;
+    const std::size_t to = std::min({top + length, maxWindowEnd, n - 2});
+    if (to <= from + 2) return std::nan("");
+    const long lo = static_cast<long>(std::floor(expected - maxDeviation));
+    const long hi = static_cast<long>(std::ceil(expected + maxDeviation));
+    std::vector<double> score;
+    for (long d = lo; d <= hi; ++d) {
+        double s = 0;
+        for (std::size_t k = from; k < to; ++k) {
+            const long j = static_cast<long>(k) + d;
+            if (j >= 1 && j + 1 < static_cast<long>(n)) s += slope(x, k) * slope(y, static_cast<std::size_t>(j));
+        }
+        score.push_back(s);
+    }
+    const std::size_t best = static_cast<std::size_t>(std::max_element(score.begin(), score.end()) - score.begin());
+    if (best == 0 || best + 1 == score.size() || !(score[best] > 0)) return std::nan("");
+    const double a = score[best - 1], b = score[best], c = score[best + 1];
+    const double curvature = a - 2 * b + c;
+    const double offset = curvature < 0 ? 0.5 * (a - c) / curvature : 0.0;
+    return static_cast<double>(lo + static_cast<long>(best)) + offset;
+}
+
 std::size_t pulseStart(const std::vector<double>& x, double fraction) {
     double peak = 0;
     for (double v : x) peak = std::max(peak, std::abs(v));

@@ -5,9 +5,13 @@
 #include "bedflow/material/PochhammerChree.hpp"
 #include "bedflow/material/Smoothing.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <memory>
 
 namespace bedflow::material {
 namespace {
@@ -38,6 +42,8 @@ double crossingTime(const std::vector<double>& t, const std::vector<double>& y, 
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+std::string num(double v) { return fmt::format("{:.6g}", v); }
+
 } // namespace
 
 ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& time,
@@ -48,11 +54,16 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
     if (n < 16)
         throw InputError::atLine(name, 0, "", std::to_string(n) + " rows", "at least 16 samples");
     const double dt = (time.back() - time.front()) / (n - 1);
+    const std::string skip = " (or --skip-unit-checks if it is right)";
+    if (o.unitChecks && dt > 1e-4)
+        throw InputError(name + ", column time_s: a sampling step of " + num(dt) +
+                         " s is not allowed; allowed: seconds, a step of at most 1e-4 s (a bar pulse lasts about a "
+                         "millisecond): the time looks like microseconds or milliseconds" + skip);
     for (std::size_t k = 1; k < n; ++k)
         if (std::abs(time[k] - time[k - 1] - dt) > 1e-3 * dt)
-            throw InputError(name + ": sampling is not uniform at row " + std::to_string(k + 1) + " (step " +
-                             std::to_string(time[k] - time[k - 1]) + " s, mean " + std::to_string(dt) +
-                             " s); allowed: a uniformly sampled record");
+            throw InputError(name + ", column time_s: a step of " + num(time[k] - time[k - 1]) + " s at t = " +
+                             num(time[k]) + " s (data row " + std::to_string(k + 1) + ") against the mean step " +
+                             num(dt) + " s is not allowed; allowed: a uniformly sampled record (steps within 0.1 %)");
     for (const StrainGauge* g : {st.far, st.near, st.output})
         if (!strains.count(g->name))
             throw InputError(name + ": no column '" + g->name + "' for the rig's gauge; allowed: one column per rig gauge");
@@ -63,72 +74,162 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
     const double c = rig.waveSpeed;
     const double sampling = 1.0 / dt;
 
-    // Offsets: mean before the pulse reaches the far gauge (it sees it first).
-    const std::size_t startFar = pulseStart(strains.at(st.far->name));
-    const std::size_t baseline = startFar > 20 ? startFar - 10 : 0;
-    if (baseline < 10)
-        r.warnings.push_back("fewer than 10 samples before the pulse: zero offsets not removed");
+
+    std::map<std::string, std::vector<double>> raw;
+    for (const StrainGauge* g : {st.far, st.near, st.output}) {
+        raw[g->name] = strains.at(g->name);
+        if (o.compressionPositive)
+            for (double& v : raw[g->name]) v = -v;
+    }
+    const std::string sideNote = o.compressionPositive ? " (after --compression-positive)" : "";
+
+    // Offsets: each gauge's mean over the quiet window before the pulse
+    // reaches the far gauge (it sees it first), a window found on that gauge.
+    const std::vector<double>& farRaw = raw[st.far->name];
+    const Pretrigger pre = findPretrigger(farRaw);
+    const auto [lowest, highest] = std::minmax_element(farRaw.begin(), farRaw.end());
+    if (!(*highest > *lowest))
+        throw InputError(name + ", column " + st.far->name + ": a constant record (" + num(*lowest) +
+                         ") is not allowed; allowed: a record with a tensile incident pulse");
+    if (!(pre.headPeak > 10 * pre.headNoise))
+        throw InputError(name + ", column " + st.far->name + ": a largest excursion of " + num(pre.headPeak) +
+                         " against a noise of " + num(pre.headNoise) +
+                         " over the first 16 samples is not allowed; allowed: a pulse at least 10 times the noise "
+                         "(a record with a tensile incident pulse)");
+    if (pre.end < 10)
+        throw InputError(name + ", column " + st.far->name + ": " + std::to_string(pre.end) +
+                         " samples before the incident pulse (detected at " + num(time[pre.start]) +
+                         " s) is not allowed; allowed: at least 10 quiet samples before it, to find the zero offsets");
+    if (!(pre.peak > 10 * pre.noise))
+        throw InputError(name + ", column " + st.far->name + ": a pulse of " + num(pre.peak) +
+                         " against a pre-trigger noise of " + num(pre.noise) + " (first " + std::to_string(pre.end) +
+                         " samples) is not allowed; allowed: a pulse at least 10 times the noise");
+    r.pretriggerSamples = pre.end;
     std::map<std::string, std::vector<double>> sig;
     for (const StrainGauge* g : {st.far, st.near, st.output}) {
-        const auto& raw = strains.at(g->name);
-        const double offset = baseline >= 10 ? meanOf(raw, baseline) : 0.0;
-        std::vector<double> x(raw.size());
-        for (std::size_t k = 0; k < raw.size(); ++k) x[k] = raw[k] - offset;
+        const std::vector<double>& x0 = raw[g->name];
+        const double offset = meanOf(x0, pre.end);
+        std::vector<double> x(x0.size());
+        double peak = 0;
+        for (std::size_t k = 0; k < x0.size(); ++k) {
+            x[k] = x0[k] - offset;
+            peak = std::max(peak, std::abs(x[k]));
+        }
         r.gaugeOffset[g->name] = offset;
+        if (o.unitChecks && peak > 0.02)
+            throw InputError(name + ", column " + g->name + ": a bar strain of " + num(peak) + sideNote +
+                             " is not allowed; allowed: strain (an elastic bar stays below 0.02): it looks like " +
+                             (peak > 10 ? "microstrain (divide by 1e6)" : "percent (divide by 100)") + skip);
+        // The first pulse at every gauge of a tensile test is tensile.
+        std::size_t k50 = 0;
+        while (k50 + 1 < x.size() && std::abs(x[k50]) < 0.5 * peak) ++k50;
+        if (peak > 0 && x[k50] < 0)
+            throw InputError(name + ", column " + g->name + ": a compressive first pulse (" + num(x[k50]) + " at " +
+                             num(time[k50]) + " s" + sideNote +
+                             ") is not allowed; allowed: strains tension positive, with a tensile first pulse at every "
+                             "gauge (add --compression-positive if the channels record compression as positive; "
+                             "a single inverted channel is a wiring or sign error)");
         if (o.lowPassCutoff > 0) x = zeroPhaseLowPass(x, o.lowPassCutoff, sampling);
         r.gaugeArrival[g->name] = time[pulseStart(x)];
         sig[g->name] = std::move(x);
     }
-    // Check the rig geometry against the detected arrivals (far -> near).
-    const double spacing = st.far->distance - st.near->distance;
-    const double expected = spacing / c;
-    const double detected = r.gaugeArrival[st.near->name] - r.gaugeArrival[st.far->name];
-    if (std::abs(detected - expected) > std::max(5e-6, 3 * dt))
-        r.warnings.push_back("incident pulse travels between the input gauges in " + std::to_string(detected * 1e6) +
-                             " us, the rig's distances and wave speed give " + std::to_string(expected * 1e6) +
-                             " us: check distance_m and wave_speed_m_per_s");
 
-    const double tau = expected / dt;
-    if (tau < 1.0)
-        throw InputError(name + " (rig): input gauges " + std::to_string(spacing) +
+    const double spacingRig = st.far->distance - st.near->distance;
+    if (spacingRig / c / dt < 1.0)
+        throw InputError(name + " (rig): input gauges " + std::to_string(spacingRig) +
                          " m apart are less than one sample of travel; allowed: spacing > c dt = " +
                          std::to_string(c * dt) + " m");
+    std::unique_ptr<PochhammerChree> mode;
+    if (o.dispersionCorrection) mode = std::make_unique<PochhammerChree>(c, rig.poissonRatio, 0.5 * rig.diameter);
+    const std::function<double(double)> k = [&mode](double omega) { return mode->wavenumber(omega); };
+    // A wave carried `distance` along the bar (< 0: back).
+    auto carried = [&](const std::vector<double>& x, double distance) {
+        return mode ? propagate(x, dt, distance, k) : delayed(x, distance / c / dt);
+    };
     const std::vector<double>& a = sig[st.far->name];
-    std::vector<double> Ra;
-    if (o.dispersionCorrection) {
+    const std::vector<double>& b = sig[st.near->name];
+    auto separate = [&](double spacing) {
+        if (!mode) return reflectedAtFarGauge(a, b, spacing / c / dt);
         // Dispersive two-point separation, D_x = first-mode propagation over x:
         // R_a = D_D[eps_b] - D_2D[eps_a] + D_2D[R_a]; D_2D delays by at least
         // 2 tau, so the fixed-point iteration is exact after record/(2 tau) passes.
-        const PochhammerChree mode(c, rig.poissonRatio, 0.5 * rig.diameter);
-        const auto k = [&mode](double omega) { return mode.wavenumber(omega); };
-        const std::vector<double> Db = propagate(sig[st.near->name], dt, spacing, k);
+        const std::vector<double> Db = propagate(b, dt, spacing, k);
         const BarPropagator twice(n, dt, 2 * spacing, k);
         const std::vector<double> Da = twice(a);
-        Ra.assign(n, 0.0);
-        const int passes = static_cast<int>(std::ceil(n / (2 * tau))) + 1;
+        std::vector<double> Ra(n, 0.0);
+        const int passes = static_cast<int>(std::ceil(n / (2 * spacing / c / dt))) + 1;
         for (int pass = 0; pass < passes; ++pass) {
             const std::vector<double> DR = twice(Ra);
             for (std::size_t i = 0; i < n; ++i) Ra[i] = Db[i] - Da[i] + DR[i];
         }
-    } else {
-        Ra = reflectedAtFarGauge(a, sig[st.near->name], tau);
-    }
-    std::vector<double> Ia(n);
-    for (std::size_t k = 0; k < n; ++k) Ia[k] = a[k] - Ra[k];
+        return Ra;
+    };
 
-    const double da = st.far->distance, dOut = st.output->distance;
-    std::vector<double> I, R, T;
-    if (o.dispersionCorrection) {
-        const PochhammerChree mode(c, rig.poissonRatio, 0.5 * rig.diameter);
-        const auto k = [&mode](double omega) { return mode.wavenumber(omega); };
-        I = propagate(Ia, dt, da, k);
-        R = propagate(Ra, dt, -da, k);
-        T = propagate(sig[st.output->name], dt, -dOut, k);
-    } else {
-        I = delayed(Ia, da / c / dt);
-        R = delayed(Ra, -da / c / dt);
-        T = delayed(sig[st.output->name], -dOut / c / dt);
+    // Travel times from the record: the extra delay d (samples) of the
+    // measured wave behind the one carried over the rig's distance, timed in
+    // the band the equilibrium is judged in (the rise's high frequencies
+    // travel slower in a real, dispersive bar).
+    auto band = [&](const std::vector<double>& x) { return zeroPhaseLowPass(x, o.equilibriumCutoff, sampling); };
+    const double daRig = st.far->distance;
+    double spacing = spacingRig;
+    if (o.alignment != Alignment::Rig) {
+        const std::vector<double> atNear = band(carried(a, spacingRig));
+        const std::size_t rise = pulseStart(atNear);
+        // Until the reflected wave reaches the near gauge.
+        const std::size_t quietEnd = rise + static_cast<std::size_t>(1.6 * st.near->distance / c / dt);
+        const double d1 = estimateDelay(atNear, band(b), rise, 0.0, 0.1 * spacingRig / c / dt + 3, quietEnd);
+        if (std::isfinite(d1))
+            spacing = spacingRig + c * d1 * dt;
+        else
+            r.warnings.push_back("the incident pulse's travel between the input gauges could not be timed from the "
+                                 "record (no clear rise); the rig file's is used");
     }
+    const std::vector<double> Ra = separate(spacing);
+    std::vector<double> Ia(n);
+    for (std::size_t i = 0; i < n; ++i) Ia[i] = a[i] - Ra[i];
+    // Bar-only: the wave speed the incident's travel between the gauges gives
+    // (the rig's distances trusted); needs nothing from the specimen.
+    const double daBar = daRig * spacing / spacingRig;
+    r.recordWaveSpeed = c * spacingRig / spacing;
+    double daOnset = daBar;
+    if (o.alignment == Alignment::Record) {
+        // The reflection's arrival: the inverted reflected wave against the
+        // incident carried to the face and back.
+        std::vector<double> minusRa(n);
+        for (std::size_t i = 0; i < n; ++i) minusRa[i] = -Ra[i];
+        const std::vector<double> returned = band(carried(Ia, 2 * daRig));
+        const double d2 = estimateDelay(returned, band(minusRa), pulseStart(returned), 0.0, 0.2 * daRig / c / dt + 3, n);
+        if (std::isfinite(d2))
+            daOnset = daRig + 0.5 * c * d2 * dt;
+        else
+            r.warnings.push_back("the reflected wave's arrival could not be timed from the record (no clear rise); "
+                                 "the bar-only alignment is used");
+        r.reflectionLag = 2 * (daOnset - daBar) / c;
+    }
+    const double da = o.alignment == Alignment::Record ? daOnset : o.alignment == Alignment::BarOnly ? daBar : daRig;
+    const double dOut = st.output->distance * spacing / spacingRig;
+    r.alignment = o.alignment == Alignment::Record ? "record" : o.alignment == Alignment::BarOnly ? "bar-only" : "rig";
+    r.rigDistance = {{st.far->name, daRig}, {st.near->name, st.near->distance}, {st.output->name, st.output->distance}};
+    r.alignedDistance = {{st.far->name, da}, {st.near->name, da - spacing}, {st.output->name, dOut}};
+    if (std::abs(spacing - spacingRig) > o.alignmentTolerance)
+        r.warnings.push_back("the incident pulse takes " + num(spacing / c * 1e6) + " us from " + st.far->name + " to " +
+                             st.near->name + "; the rig file's distances and c = " + num(c) + " m/s give " +
+                             num(spacingRig / c * 1e6) + " us: c is " + num(r.recordWaveSpeed) +
+                             " m/s if the distances are right, or the gauges are " + num(spacing) + " m apart; the waves are "
+                             "timed with the record's travel (check wave_speed_m_per_s and distance_m)");
+    if (o.alignment == Alignment::Record && std::abs(daOnset - daBar) > o.alignmentTolerance)
+        r.warnings.push_back("the reflection reaches " + st.far->name + " " + num(r.reflectionLag * 1e6) +
+                             " us " + (r.reflectionLag > 0 ? "later" : "earlier") +
+                             " than the bar's travel time predicts, as if " + st.far->name + " were " +
+                             num(std::abs(daOnset - daBar) * 1e3) + " mm " + (r.reflectionLag > 0 ? "farther from" : "closer to") +
+                             " the specimen than the rig file says: either its distance_m is off, or" +
+                             " the specimen and grips respond slowly (inertia), and then the front-face force differs from the"
+                             " back-face force while loading; the curves are aligned on the reflection's arrival, the"
+                             " equilibrium verdict uses both alignments");
+
+    const std::vector<double> I = carried(Ia, da);
+    const std::vector<double> R = carried(Ra, -da);
+    const std::vector<double> T = carried(sig[st.output->name], -dOut);
     r.gaugeShift[st.far->name + " (incident)"] = da / c;
     r.gaugeShift[st.far->name + " (reflected)"] = -da / c;
     r.gaugeShift[st.output->name] = -dOut / c;
@@ -167,30 +268,48 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
     // Force equilibrium on low-passed face forces.
     const std::vector<double> back = zeroPhaseLowPass(r.stressBack, o.equilibriumCutoff, sampling);
     r.stressFrontLowPass = zeroPhaseLowPass(r.stressFront, o.equilibriumCutoff, sampling);
-    const std::vector<double>& front = r.stressFrontLowPass;
     const double peak = *std::max_element(back.begin(), back.end());
-    std::size_t w0 = back.size(), w1 = 0;
-    for (std::size_t k = 0; k < back.size(); ++k) {
-        r.equilibriumRatio.push_back(back[k] > 0.1 * peak ? front[k] / back[k] : 0.0);
-        if (back[k] >= 0.5 * peak) {
-            w0 = std::min(w0, k);
-            w1 = k;
-        }
+    for (std::size_t k = 0; k < back.size(); ++k)
+        r.equilibriumRatio.push_back(back[k] > 0.1 * peak ? r.stressFrontLowPass[k] / back[k] : 0.0);
+    // Mean and largest |1 - front/back| while the back force is above half its peak.
+    auto deviation = [&](const std::vector<double>& front, double& largest) {
+        double sum = 0, count = 0;
+        largest = 0;
+        for (std::size_t k = 0; k < back.size(); ++k)
+            if (back[k] >= 0.5 * peak) {
+                const double d = std::abs(1.0 - front[k] / back[k]);
+                sum += d;
+                count += 1;
+                largest = std::max(largest, d);
+            }
+        return count > 0 ? sum / count : std::numeric_limits<double>::infinity();
+    };
+    r.equilibriumMeanDeviation = deviation(r.stressFrontLowPass, r.equilibriumMaxDeviation);
+    r.equilibriumBarOnlyDeviation = r.equilibriumMeanDeviation;
+    if (o.alignment == Alignment::Record) {
+        const std::vector<double> Ib = carried(Ia, daBar), Rb = carried(Ra, -daBar);
+        std::vector<double> front(last - first);
+        for (std::size_t k = first; k < last; ++k) front[k - first] = EA_A0 * (Ib[k] + Rb[k]);
+        double largest = 0;
+        r.equilibriumBarOnlyDeviation = deviation(zeroPhaseLowPass(front, o.equilibriumCutoff, sampling), largest);
     }
-    double sum = 0, count = 0;
-    for (std::size_t k = w0; k <= w1 && k < back.size(); ++k) {
-        const double d = std::abs(1.0 - front[k] / back[k]);
-        sum += d;
-        count += 1;
-        r.equilibriumMaxDeviation = std::max(r.equilibriumMaxDeviation, d);
-    }
-    r.equilibriumMeanDeviation = count > 0 ? sum / count : std::numeric_limits<double>::infinity();
-    r.equilibrated = r.equilibriumMeanDeviation <= o.equilibriumThreshold;
-    if (!r.equilibrated)
-        r.warnings.push_back("force equilibrium not reached: mean |1 - front/back| = " +
-                             std::to_string(r.equilibriumMeanDeviation) + " > threshold " +
-                             std::to_string(o.equilibriumThreshold) +
+    const bool onset = r.equilibriumMeanDeviation <= o.equilibriumThreshold;
+    const bool bar = r.equilibriumBarOnlyDeviation <= o.equilibriumThreshold;
+    r.equilibrated = onset && bar;
+    r.equilibrium = onset && bar ? "equilibrated" : !onset && !bar ? "not equilibrated" : "undecided";
+    const std::string both = o.alignment == Alignment::Record
+                                 ? num(r.equilibriumMeanDeviation) + " aligned on the reflection's arrival, " +
+                                       num(r.equilibriumBarOnlyDeviation) + " aligned on the bar's travel time"
+                                 : num(r.equilibriumMeanDeviation);
+    if (r.equilibrium == "not equilibrated")
+        r.warnings.push_back("force equilibrium not reached: mean |1 - front/back| = " + both + " > threshold " +
+                             num(o.equilibriumThreshold) +
                              " while the back-face force is above half its peak; the stress-strain curve is not valid");
+    else if (r.equilibrium == "undecided")
+        r.warnings.push_back("force equilibrium undecided: mean |1 - front/back| = " + both + ", threshold " +
+                             num(o.equilibriumThreshold) + "; the two alignments differ by " +
+                             num(std::abs(r.reflectionLag) * 1e6) + " us: measure " + st.far->name +
+                             "'s distance to the specimen face (it decides between a rig-file error and a slow specimen)");
 
     const double t0 = crossingTime(r.time, r.strain, o.plasticRateFrom);
     const double t1 = crossingTime(r.time, r.strain, o.plasticRateTo);

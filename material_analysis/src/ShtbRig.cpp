@@ -1,5 +1,7 @@
 #include "bedflow/material/ShtbRig.hpp"
 
+#include <fmt/format.h>
+
 #include "JsonInput.hpp"
 
 #include <cmath>
@@ -57,7 +59,7 @@ ShtbRig::Stations ShtbRig::stations(const std::string& file) const {
     return s;
 }
 
-ShtbRig ShtbRig::read(const std::string& file) {
+ShtbRig ShtbRig::read(const std::string& file, bool unitChecks) {
     const nlohmann::json j = detail::JsonInput::load(file);
     const detail::JsonInput root(file, j);
     root.allowOnly({"bar", "striker", "specimen", "gauges", "bridge", "comment"});
@@ -122,7 +124,35 @@ ShtbRig ShtbRig::read(const std::string& file) {
         br.excitation = b.number("excitation_V", 0.0, "V");
         r.bridge = br;
     }
+    if (unitChecks) r.checkUnits(file);
     return r;
+}
+
+void ShtbRig::checkUnits(const std::string& file) const {
+    const std::string skip = " (or --skip-unit-checks if it is right)";
+    struct Length {
+        std::string key;
+        double value, largest;
+    };
+    std::vector<Length> lengths{{"bar.diameter_m", diameter, 0.2},
+                                {"bar.input_length_m", inputLength, 50.0},
+                                {"bar.output_length_m", outputLength, 50.0},
+                                {"striker.outer_diameter_m", strikerOuterDiameter, 0.5},
+                                {"striker.wall_m", strikerWall, 0.1},
+                                {"striker.length_m", strikerLength, 20.0},
+                                {"specimen.gauge_length_m", gaugeLength, 0.5},
+                                {"specimen.width_m", specimenWidth, 0.2},
+                                {"specimen.thickness_m", specimenThickness, 0.1}};
+    for (const auto& g : gauges) lengths.push_back({"gauges." + g.name + ".distance_m", g.distance, 50.0});
+    for (const auto& l : lengths)
+        if (l.value > l.largest)
+            throw InputError::atKey(file, l.key, fmt::format("{:g}", l.value),
+                                    fmt::format("a length in m of at most {:g} m: it looks like millimetres ({:g} m?){}",
+                                                l.largest, l.value / 1000, skip));
+    if (modulus < 1e9)
+        throw InputError::atKey(file, "bar.modulus_Pa", fmt::format("{:g}", modulus),
+                                fmt::format("Pa, at least 1e9 for a bar: it looks like {} ({:g} Pa?){}",
+                                            modulus < 1e4 ? "GPa" : "MPa", modulus * (modulus < 1e4 ? 1e9 : 1e6), skip));
 }
 
 ShtbRig ShtbRig::study() {

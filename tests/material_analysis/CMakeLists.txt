@@ -8,6 +8,7 @@ add_executable(material_analysis_unit_tests
   TensileTestTest.cpp
   CsvTableTest.cpp
   ShtbTest.cpp
+  ShtbIndependentRecordTest.cpp
   SensitivityAndDimplesTest.cpp
 )
 target_link_libraries(material_analysis_unit_tests PRIVATE bedflow_material PNG::PNG GTest::gtest_main)
@@ -98,6 +99,13 @@ add_test(NAME material.case.sus821l1_tutorial
 set_tests_properties(material.case.sus821l1_tutorial PROPERTIES
   ENVIRONMENT "MATERIAL_ANALYSIS=$<TARGET_FILE:material-analysis>")
 set_tests_properties(material.case.jc_fit_contract material.case.sus821l1_tutorial PROPERTIES LABELS case)
+
+# Unit mistakes named and refused with nothing written, their legitimate
+# extremes accepted, --skip-unit-checks honoured; wrong-sign and pulse-less
+# records refused; an unwritable --summary leaves no --out behind.
+add_test(NAME material.case.unit_checks
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit_checks.sh $<TARGET_FILE:material-analysis> ${CMAKE_CURRENT_BINARY_DIR}/unit_checks)
+set_tests_properties(material.case.unit_checks PROPERTIES LABELS case)
 
 # --plot without gnuplot on PATH: a notice, not a failure (exit 0, fit written).
 add_test(NAME material.case.plot_without_gnuplot

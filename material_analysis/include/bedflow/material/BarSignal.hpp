@@ -58,4 +58,31 @@ std::size_t pulseStart(const std::vector<double>& x, double fraction = 0.1);
 //- Mean of x[0, n).
 double meanOf(const std::vector<double>& x, std::size_t n);
 
+//- The quiet stretch before a record's first pulse, found from the record:
+//- a provisional level (median of the first 16 samples) is removed, the
+//- pulse start detected on what is left, and the window ends `margin`
+//- samples before it. offset and noise are the window's mean and standard
+//- deviation; peak the largest |x - offset|, sign that of the first
+//- excursion past half the peak (+1 or -1, 0 for a flat record).
+struct Pretrigger {
+    std::size_t end = 0;     //- window [0, end)
+    std::size_t start = 0;   //- pulse start (sample)
+    double offset = 0.0;
+    double noise = 0.0;
+    double peak = 0.0;
+    int sign = 0;
+    double headNoise = 0.0;  //- rms about the provisional level, first 16 samples
+    double headPeak = 0.0;   //- largest |x - provisional level|
+};
+Pretrigger findPretrigger(const std::vector<double>& x, std::size_t margin = 5);
+
+//- Delay d [samples] with y(k) ~ x(k - d) near the rise of x that starts at
+//- sample `riseStart`, by cross-correlating the central differences of x
+//- and y over the rise (a plateau carries no timing information), searched
+//- within expected +- maxDeviation and refined by a parabola through the
+//- best three lags. NaN if the best lag is on the search edge or the
+//- correlation is not positive.
+double estimateDelay(const std::vector<double>& x, const std::vector<double>& y, std::size_t riseStart,
+                     double expected, double maxDeviation, std::size_t maxWindowEnd);
+
 } // namespace bedflow::material

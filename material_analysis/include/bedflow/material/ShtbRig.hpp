@@ -78,7 +78,10 @@ struct ShtbRig {
     };
     Stations stations(const std::string& file) const;
 
-    static ShtbRig read(const std::string& file);
+    //- unitChecks: refuse lengths that look like millimetres and a modulus
+    //- that looks like GPa or MPa (InputError naming the key).
+    static ShtbRig read(const std::string& file, bool unitChecks = true);
+    void checkUnits(const std::string& file) const;
     //- The study's rig with the gauge distances this tool assumes:
     //- 1.5 m and 0.5 m on the input bar, 0.5 m on the output bar.
     static ShtbRig study();
