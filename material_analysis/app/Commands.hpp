@@ -22,6 +22,12 @@ std::string staged(const std::string& path, const std::string& option);
 void commitOutputs();
 void discardOutputs();
 
+//- A command that wrote its outputs whole but whose result is not to be
+//- trusted (jc-fit: no convergence, a parameter on its bound) sets exit code
+//- 4; main() returns it after committing the outputs.
+void setExitCode(int code);
+int exitCode();
+
 //- Directory part of a path ("" if none), for paths relative to a manifest.
 std::string directoryOf(const std::string& path);
 

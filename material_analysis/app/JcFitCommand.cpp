@@ -145,7 +145,21 @@ void run(const JcFitSettings& s) {
                                                                     : nlohmann::json()};
     j["unidentifiable"] = fit.unidentifiable;
     nlohmann::json original;
-    for (int k = 0; k < 5; ++k) original[JohnsonCookParameters::names[k]] = estimateJson(fit.estimates[k]);
+    std::vector<std::string> problems; // the fit is written, but not to be trusted
+    for (int k = 0; k < 5; ++k) {
+        const auto& e = fit.estimates[k];
+        const std::string name = JohnsonCookParameters::names[k];
+        original[name] = estimateJson(e);
+        const double lo = s.options.lower[k], hi = s.options.upper[k];
+        const bool atBound = !e.held && (std::abs(e.value - lo) <= 1e-6 * std::max(1.0, std::abs(lo)) ||
+                                         std::abs(e.value - hi) <= 1e-6 * std::max(1.0, std::abs(hi)));
+        original[name]["at_bound"] = atBound;
+        if (atBound)
+            problems.push_back(name + " = " + fmt::format("{:g}", e.value) + " ends on its bound [" +
+                               fmt::format("{:g}, {:g}", lo, hi) + "]: the data push it outside the allowed range");
+    }
+    if (fit.summary.status != FitStatus::Converged)
+        problems.push_back("the solver did not converge (" + toString(fit.summary.status) + ": " + fit.summary.message + ")");
     const auto staged = fit.staged.asArray();
     nlohmann::json stagedJson;
     for (int k = 0; k < 5; ++k) stagedJson[JohnsonCookParameters::names[k]] = staged[k];
@@ -190,9 +204,15 @@ void run(const JcFitSettings& s) {
         j["points"] = mod->summary.points;
         j["curves"] = curvesJson(mod->curves);
     }
+    if (mod && mod->summary.status != FitStatus::Converged)
+        problems.push_back("the modified fit's solver did not converge (" + toString(mod->summary.status) + ": " +
+                           mod->summary.message + ")");
+    j["problems"] = problems;
     std::ofstream out(cli::staged(s.out, "--out"));
     if (!out) throw InputError(s.out + ": cannot open the file for writing (--out)");
     out << j.dump(2) << '\n';
+    for (const auto& p : problems) std::cerr << "material-analysis jc-fit: warning: " << p << '\n';
+    if (!problems.empty()) setExitCode(4);
 
     std::cout << "jc-fit (" << s.model << "): " << toString(fit.summary.status) << ", "
               << curves.size() << " curves, " << fit.summary.points << " points; wrote " << s.out << '\n';

@@ -19,7 +19,15 @@ std::vector<std::pair<std::string, std::string>>& stagedFiles() {
     return files;
 }
 
+int& code() {
+    static int c = 0;
+    return c;
+}
+
 } // namespace
+
+void setExitCode(int c) { code() = c; }
+int exitCode() { return code(); }
 
 std::string staged(const std::string& path, const std::string& option) {
     const std::string partial = path + ".partial";

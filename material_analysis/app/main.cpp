@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
         cli::commitOutputs();
+        return cli::exitCode();
     } catch (const CLI::ParseError& e) {
         cli::discardOutputs();
         return app.exit(e);

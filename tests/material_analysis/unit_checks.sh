@@ -104,5 +104,16 @@ expectAccepted jc_liquid_nitrogen fit.json $jc --curves m_nitrogen.csv
 expectAccepted jc_large_strain_high_stress fit.json $jc --curves m_extreme.csv
 expectAccepted jc_celsius_skip fit.json $jc --curves m_celsius.csv --skip-unit-checks
 
+# A fit that ends on a bound is written, flagged and exits 4: A = 0 in the data.
+awk 'BEGIN {print "plastic_strain,true_stress_MPa"; for (i = 1; i <= 20; i++) {e = 0.01 * i; printf "%g,%g\n", e, 900 * e ^ 0.5}}' > b1.csv
+awk 'BEGIN {print "plastic_strain,true_stress_MPa"; for (i = 1; i <= 20; i++) {e = 0.01 * i; printf "%g,%g\n", e, 1.05 * 900 * e ^ 0.5}}' > b2.csv
+printf 'file,strain_rate,temperature\nb1.csv,1,293\nb2.csv,350,293\n' > m_bound.csv
+rm -f fit.json
+out=$("$app" $jc --curves m_bound.csv 2>&1); rc=$?
+if [ "$rc" -ne 4 ]; then fail "jc_bound: exit code $rc, expected 4: $out"
+elif ! printf '%s' "$out" | grep -q "A = .* ends on its bound"; then fail "jc_bound: no bound warning: $out"
+elif ! grep -q '"at_bound": true' fit.json; then fail "jc_bound: fit.json does not mark the bound"
+else echo "unit_checks: ok: jc_bound (exit 4, flagged)"; fi
+
 [ "$fails" -eq 0 ] || { echo "unit_checks: $fails failure(s)"; exit 1; }
 echo "unit_checks: all passed"
