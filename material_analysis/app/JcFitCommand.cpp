@@ -30,6 +30,8 @@ struct JcFitSettings {
     double referenceRate = 0, referenceTemperature = 0, meltingTemperature = 0;
     double modulus = 0; //- [MPa], for --strain-measure total
     bool skipUnitChecks = false;
+    int bootstrap = 200;
+    unsigned bootstrapSeed = 1;
     JohnsonCookFitOptions options;
 };
 
@@ -134,7 +136,23 @@ void run(const JcFitSettings& s) {
                                 std::to_string(s.options.maxPlasticStrain),
                                 "a value above --min-plastic-strain " + std::to_string(s.options.minPlasticStrain));
     const std::vector<FlowCurve> curves = readCurves(s, ref);
-    const JohnsonCookFitResult fit = fitJohnsonCook(curves, ref, s.options);
+    if (s.bootstrap < 0)
+        throw InputError::atKey("jc-fit (command line)", "--bootstrap", std::to_string(s.bootstrap),
+                                "a number of resamples >= 0 (0 = intervals from the residuals only)");
+    JohnsonCookFitResult fit = fitJohnsonCook(curves, ref, s.options);
+    // Intervals from the scatter between specimens, and identifiability judged
+    // from them: a C or m the bootstrap cannot pin down is held and refitted.
+    JohnsonCookBootstrap boot;
+    if (s.bootstrap > 0) {
+        boot = bootstrapJohnsonCook(curves, ref, s.options, fit, {s.bootstrap, s.bootstrapSeed});
+        JohnsonCookFitOptions o = s.options;
+        o.holdC = fit.estimates[3].held || (boot.possible && !boot.intervals[3].identifiable);
+        o.holdM = fit.estimates[4].held || (boot.possible && !boot.intervals[4].identifiable);
+        if (o.holdC != fit.estimates[3].held || o.holdM != fit.estimates[4].held) {
+            fit = fitJohnsonCook(curves, ref, o);
+            boot = bootstrapJohnsonCook(curves, ref, o, fit, {s.bootstrap, s.bootstrapSeed});
+        }
+    }
 
     nlohmann::json j;
     j["reference"] = {{"strain_rate_per_s", ref.strainRate}, {"temperature_K", ref.temperature},
@@ -150,6 +168,13 @@ void run(const JcFitSettings& s) {
         const auto& e = fit.estimates[k];
         const std::string name = JohnsonCookParameters::names[k];
         original[name] = estimateJson(e);
+        if (boot.possible && !e.held) {
+            const auto& iv = boot.intervals[k];
+            original[name]["ci95_residuals_only"] = original[name]["ci95"];
+            original[name]["standard_error"] = iv.standardError;
+            original[name]["ci95"] = {iv.lower95, iv.upper95};
+            original[name]["identifiable"] = iv.identifiable;
+        }
         const double lo = s.options.lower[k], hi = s.options.upper[k];
         const bool atBound = !e.held && (std::abs(e.value - lo) <= 1e-6 * std::max(1.0, std::abs(lo)) ||
                                          std::abs(e.value - hi) <= 1e-6 * std::max(1.0, std::abs(hi)));
@@ -157,6 +182,21 @@ void run(const JcFitSettings& s) {
         if (atBound)
             problems.push_back(name + " = " + fmt::format("{:g}", e.value) + " ends on its bound [" +
                                fmt::format("{:g}, {:g}", lo, hi) + "]: the data push it outside the allowed range");
+    }
+    if (boot.possible) {
+        j["interval_method"] = fmt::format(
+            "cluster bootstrap: curves resampled within {} test conditions ({} with replicates), {} resamples, "
+            "percentile intervals widened by {:.3f}", boot.conditions, boot.replicatedConditions, boot.resamples,
+            boot.widening);
+        if (boot.failedResamples > s.bootstrap / 10)
+            problems.push_back(fmt::format("{} of {} bootstrap resamples failed to fit", boot.failedResamples, s.bootstrap));
+    } else {
+        j["interval_method"] = "asymptotic, from the residuals only" +
+                               std::string(s.bootstrap > 0 ? " (" + boot.reason + ")" : " (--bootstrap 0)") +
+                               ": too narrow when specimens scatter; test replicates for honest intervals";
+        if (s.bootstrap > 0)
+            std::cerr << "material-analysis jc-fit: notice: " << boot.reason
+                      << "; the intervals come from the residuals only and are too narrow if specimens scatter\n";
     }
     if (fit.summary.status != FitStatus::Converged)
         problems.push_back("the solver did not converge (" + toString(fit.summary.status) + ": " + fit.summary.message + ")");
@@ -260,6 +300,10 @@ void addJcFit(CLI::App& app) {
     sub->add_option("--below-reference", s->belowReference,
                     "T < T0: clamp (T* -> 0, default) or odd (theta = -|T*|^m)")
         ->check(CLI::IsMember({"clamp", "odd"}));
+    sub->add_option("--bootstrap", s->bootstrap,
+                    "cluster-bootstrap resamples for the intervals (curves resampled within test conditions; "
+                    "default 200, 0 = from the residuals only)");
+    sub->add_option("--bootstrap-seed", s->bootstrapSeed, "random seed of the bootstrap");
     sub->add_option("--max-relative-standard-error", s->options.maxRelativeStandardError,
                     "above this a parameter is reported unidentifiable [-]");
     sub->add_option("--plot", s->plot, "draw data and fit into this PNG (needs gnuplot)");

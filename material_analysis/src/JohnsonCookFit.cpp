@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <random>
 
 namespace bedflow::material {
 
@@ -213,7 +214,13 @@ JohnsonCookFitResult fitJohnsonCook(const std::vector<FlowCurve>& input,
     JohnsonCookFitResult result;
     result.staged = stagedEstimate(curves, options);
     std::array<double, kParameters> p = result.staged.asArray();
-    std::array<bool, kParameters> freeParameter{true, true, true, true, true};
+    std::array<bool, kParameters> freeParameter{true, true, true, !options.holdC, !options.holdM};
+    for (int j : {kC, kM})
+        if (!freeParameter[j]) {
+            p[j] = j == kC ? options.heldC : options.heldM;
+            result.unidentifiable.push_back(JohnsonCookParameters::names[j]);
+            result.estimates[j].held = true;
+        }
     const BelowReference rule = reference.belowReference;
 
     ceres::Solver::Summary ceresSummary;
@@ -251,6 +258,7 @@ JohnsonCookFitResult fitJohnsonCook(const std::vector<FlowCurve>& input,
         cov = covariance(curves, p.data(), freeParameter, rule, residualVariance);
 
         // Hold the worst of C and m if the data cannot determine it, then refit.
+        if (!options.judgeIdentifiability) break;
         int hold = -1;
         for (int j : {kC, kM})
             if (freeParameter[j] && cov.relativeStandardError[j] > options.maxRelativeStandardError &&
@@ -274,7 +282,8 @@ JohnsonCookFitResult fitJohnsonCook(const std::vector<FlowCurve>& input,
             const double scale = std::abs(p[j]) > 1e-12 ? std::abs(p[j]) : 1.0;
             e.standardError = cov.relativeStandardError[j] * scale;
             e.identifiable = cov.relativeStandardError[j] <= options.maxRelativeStandardError;
-            if (!e.identifiable) result.unidentifiable.push_back(JohnsonCookParameters::names[j]);
+            if (!e.identifiable && options.judgeIdentifiability)
+                result.unidentifiable.push_back(JohnsonCookParameters::names[j]);
         }
         e.lower95 = e.value - options.confidenceZ * e.standardError;
         e.upper95 = e.value + options.confidenceZ * e.standardError;
@@ -298,6 +307,93 @@ JohnsonCookFitResult fitJohnsonCook(const std::vector<FlowCurve>& input,
     else
         s.status = FitStatus::Failed;
     return result;
+}
+
+JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
+                                          const JohnsonCookReference& reference,
+                                          const JohnsonCookFitOptions& options,
+                                          const JohnsonCookFitResult& full,
+                                          const BootstrapOptions& bootstrap) {
+    JohnsonCookBootstrap out;
+    // Conditions: same temperature (0.5 K), rates within a factor 1.25.
+    std::vector<std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        bool placed = false;
+        for (auto& g : groups) {
+            const FlowCurve& first = curves[g.front()];
+            if (std::abs(first.temperature - curves[i].temperature) < 0.5 &&
+                std::abs(std::log(first.strainRate / curves[i].strainRate)) < std::log(1.25)) {
+                g.push_back(i);
+                placed = true;
+                break;
+            }
+        }
+        if (!placed) groups.push_back({i});
+    }
+    out.conditions = groups.size();
+    double sizes = 0;
+    for (const auto& g : groups)
+        if (g.size() > 1) {
+            ++out.replicatedConditions;
+            sizes += g.size();
+        }
+    for (int j = 0; j < kParameters; ++j) out.intervals[j].held = full.estimates[j].held;
+    if (out.replicatedConditions == 0) {
+        out.reason = "one curve per test condition: specimen-to-specimen scatter cannot be estimated";
+        return out;
+    }
+    out.possible = true;
+    const double k = sizes / out.replicatedConditions;
+    out.widening = std::sqrt(k / (k - 1));
+
+    JohnsonCookFitOptions o = options;
+    o.holdC = full.estimates[kC].held;
+    o.holdM = full.estimates[kM].held;
+    o.judgeIdentifiability = false;
+    std::mt19937 random(bootstrap.seed);
+    std::array<std::vector<double>, kParameters> draws;
+    for (int b = 0; b < bootstrap.resamples; ++b) {
+        std::vector<FlowCurve> sample;
+        sample.reserve(curves.size());
+        for (const auto& g : groups) {
+            std::uniform_int_distribution<std::size_t> pick(0, g.size() - 1);
+            for (std::size_t n = 0; n < g.size(); ++n) sample.push_back(curves[g[pick(random)]]);
+        }
+        const JohnsonCookFitResult r = fitJohnsonCook(sample, reference, o);
+        if (r.summary.status == FitStatus::Failed) {
+            ++out.failedResamples;
+            continue;
+        }
+        const auto p = r.parameters.asArray();
+        for (int j = 0; j < kParameters; ++j) draws[j].push_back(p[j]);
+    }
+    out.resamples = bootstrap.resamples - out.failedResamples;
+    const auto best = full.parameters.asArray();
+    for (int j = 0; j < kParameters; ++j) {
+        auto& iv = out.intervals[j];
+        if (iv.held || draws[j].size() < 2) {
+            iv.identifiable = false;
+            iv.standardError = std::numeric_limits<double>::infinity();
+            iv.lower95 = iv.upper95 = best[j];
+            continue;
+        }
+        std::vector<double> d = draws[j];
+        std::sort(d.begin(), d.end());
+        auto quantile = [&d](double q) {
+            const double x = q * (d.size() - 1);
+            const std::size_t i = static_cast<std::size_t>(x);
+            return i + 1 < d.size() ? d[i] + (x - i) * (d[i + 1] - d[i]) : d.back();
+        };
+        double mean = 0, ss = 0;
+        for (double v : d) mean += v / d.size();
+        for (double v : d) ss += (v - mean) * (v - mean);
+        iv.standardError = out.widening * std::sqrt(ss / (d.size() - 1));
+        iv.lower95 = best[j] + out.widening * (quantile(0.025) - best[j]);
+        iv.upper95 = best[j] + out.widening * (quantile(0.975) - best[j]);
+        const double scale = std::abs(best[j]) > 1e-12 ? std::abs(best[j]) : 1.0;
+        iv.identifiable = iv.standardError / scale <= options.maxRelativeStandardError;
+    }
+    return out;
 }
 
 } // namespace bedflow::material

@@ -9,6 +9,7 @@ add_executable(material_analysis_unit_tests
   CsvTableTest.cpp
   ShtbTest.cpp
   ShtbIndependentRecordTest.cpp
+  JohnsonCookBootstrapTest.cpp
   SensitivityAndDimplesTest.cpp
 )
 target_link_libraries(material_analysis_unit_tests PRIVATE bedflow_material PNG::PNG GTest::gtest_main)

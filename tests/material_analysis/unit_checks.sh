@@ -115,5 +115,13 @@ elif ! printf '%s' "$out" | grep -q "A = .* ends on its bound"; then fail "jc_bo
 elif ! grep -q '"at_bound": true' fit.json; then fail "jc_bound: fit.json does not mark the bound"
 else echo "unit_checks: ok: jc_bound (exit 4, flagged)"; fi
 
+# Replicated conditions: the intervals come from the cluster bootstrap.
+awk -F, -v OFS=, 'NR == 1 {print; next} {print $1, $2 * 1.01}' c1.csv > c1r.csv
+awk -F, -v OFS=, 'NR == 1 {print; next} {print $1, $2 * 0.99}' c2.csv > c2r.csv
+printf 'file,strain_rate,temperature\nc1.csv,1,293\nc1r.csv,1,293\nc2.csv,350,293\nc2r.csv,350,293\n' > m_replicates.csv
+expectAccepted jc_bootstrap fit.json $jc --curves m_replicates.csv --bootstrap 50
+grep -q '"interval_method": "cluster bootstrap' fit.json || fail "jc_bootstrap: intervals not from the bootstrap"
+grep -q '"ci95_residuals_only"' fit.json || fail "jc_bootstrap: residual-only intervals not kept beside"
+
 [ "$fails" -eq 0 ] || { echo "unit_checks: $fails failure(s)"; exit 1; }
 echo "unit_checks: all passed"

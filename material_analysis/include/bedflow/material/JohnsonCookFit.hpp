@@ -36,6 +36,11 @@ struct JohnsonCookFitOptions {
     double confidenceZ = 1.96; //- two-sided 95 % normal quantile
     double heldC = 0.0;        //- value used when C cannot be determined
     double heldM = 1.0;        //- value used when m cannot be determined
+    //- C and m held from the start (at heldC / heldM), and whether the fit
+    //- may hold more from its covariance (off for bootstrap resamples, which
+    //- keep the full fit's choice).
+    bool holdC = false, holdM = false;
+    bool judgeIdentifiability = true;
     //- Bounds for A [MPa], B [MPa], n, C, m.
     std::array<double, 5> lower{1e-3, 0.0, 0.01, -0.2, 0.05};
     std::array<double, 5> upper{1e5, 1e6, 2.0, 1.0, 10.0};
@@ -88,6 +93,42 @@ struct JohnsonCookFitResult {
 JohnsonCookFitResult fitJohnsonCook(const std::vector<FlowCurve>& curves,
                                     const JohnsonCookReference& reference,
                                     const JohnsonCookFitOptions& options = {});
+
+//- Intervals that hold when specimens scatter: a cluster bootstrap. The
+//- curves are grouped into test conditions (same temperature within 0.5 K,
+//- strain rates within a factor 1.25); each resample draws, within every
+//- condition, as many curves as it has, with replacement, and refits with
+//- the full fit's held set. Percentile intervals about the full fit,
+//- widened by sqrt(k/(k-1)) (k the mean number of curves per resampled
+//- condition; the bootstrap's variance of a mean of k is (k-1)/k of the
+//- truth). A free parameter is identifiable when its bootstrap relative
+//- standard error is at most maxRelativeStandardError. Not possible when no
+//- condition has two curves: then specimen scatter cannot be estimated.
+struct BootstrapOptions {
+    int resamples = 200;
+    unsigned seed = 1;
+};
+
+struct BootstrapInterval {
+    double lower95 = 0.0, upper95 = 0.0, standardError = 0.0;
+    bool identifiable = true;
+    bool held = false;
+};
+
+struct JohnsonCookBootstrap {
+    bool possible = false;
+    std::string reason;                     //- why not, when not possible
+    int resamples = 0, failedResamples = 0; //- a resample whose solver failed is left out
+    std::size_t conditions = 0, replicatedConditions = 0;
+    double widening = 1.0;                  //- sqrt(k/(k-1))
+    std::array<BootstrapInterval, 5> intervals;
+};
+
+JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
+                                          const JohnsonCookReference& reference,
+                                          const JohnsonCookFitOptions& options,
+                                          const JohnsonCookFitResult& full,
+                                          const BootstrapOptions& bootstrap = {});
 
 //- Mean relative error of a law on a curve (window applied by the caller).
 double meanRelativeError(const FlowCurve& curve, const double* parameters,
