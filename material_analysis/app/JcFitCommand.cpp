@@ -31,6 +31,8 @@ struct JcFitSettings {
     double modulus = 0; //- [MPa], for --strain-measure total
     bool skipUnitChecks = false;
     int bootstrap = 200;
+    std::string lsDynaCard, abaqusCard;
+    double density = 0, cardModulus = 0, poissonRatio = 0.3, specificHeat = 0; //- kg/m^3, MPa, -, J/(kg K)
     unsigned bootstrapSeed = 1;
     JohnsonCookFitOptions options;
 };
@@ -124,6 +126,68 @@ nlohmann::json curvesJson(const std::vector<CurveFitError>& curves) {
     return list;
 }
 
+// Material cards in the (tonne, mm, s, N, MPa, K) unit system: the law as
+// fitted, held parameters at their held values with a comment saying so.
+void writeCards(const JcFitSettings& s, const JohnsonCookFitResult& fit, const JohnsonCookReference& ref) {
+    const std::string where = "jc-fit (command line)";
+    if (s.model != "original")
+        throw InputError::atKey(where, s.lsDynaCard.empty() ? "--abaqus-card" : "--lsdyna-card", "--model " + s.model,
+                                "--model original (the cards' Johnson-Cook is the original law)");
+    if (!(s.density > 0 && s.density < 1e5))
+        throw InputError::atKey(where, "--density", fmt::format("{:g}", s.density), "a density in kg/m^3, 0 < rho < 1e5");
+    if (!(s.cardModulus > 1000 && s.cardModulus < 2e6))
+        throw InputError::atKey(where, "--elastic-modulus", fmt::format("{:g}", s.cardModulus),
+                                "a Young's modulus in MPa, 1000 < E < 2e6");
+    if (!(s.poissonRatio > 0 && s.poissonRatio < 0.5))
+        throw InputError::atKey(where, "--poisson-ratio", fmt::format("{:g}", s.poissonRatio), "0 < nu < 0.5");
+    if (!(s.specificHeat >= 0))
+        throw InputError::atKey(where, "--specific-heat", fmt::format("{:g}", s.specificHeat),
+                                "a specific heat >= 0 in J/(kg K) (0: not written)");
+    const auto p = fit.parameters.asArray();
+    std::string held;
+    for (int k = 0; k < 5; ++k)
+        if (fit.estimates[k].held)
+            held += fmt::format(" {} not identified from the data, held at {:g};", JohnsonCookParameters::names[k], p[k]);
+    const double rho = s.density * 1e-12;            // tonne/mm^3
+    const double G = s.cardModulus / (2 * (1 + s.poissonRatio));
+    const double cp = s.specificHeat * 1e6;          // mm^2/(s^2 K)
+    const std::string origin = "fitted by material-analysis jc-fit from " + s.manifest +
+                               "; units tonne, mm, s, N, MPa, K; T* clamped below the reference;" + held;
+    if (!s.lsDynaCard.empty()) {
+        std::ofstream out(cli::staged(s.lsDynaCard, "--lsdyna-card"));
+        auto row = [&out](std::initializer_list<double> v) {
+            for (double x : v) { // fixed 10-character fields
+                std::string f = fmt::format("{:.5g}", x);
+                for (int digits = 4; f.size() > 10 && digits > 0; --digits) f = fmt::format("{:.{}g}", x, digits);
+                out << fmt::format("{:>10}", f);
+            }
+            out << '\n';
+        };
+        out << "$ " << origin << "\n$ solid elements also need an equation of state (*EOS), not written here\n"
+            << "*MAT_JOHNSON_COOK\n$      mid        ro         g         e        pr       dtf        vp    rateop\n";
+        row({1, rho, G, s.cardModulus, s.poissonRatio, 0, 0, 0});
+        out << "$        a         b         n         c         m        tm        tr      epso\n";
+        row({p[0], p[1], p[2], p[3], p[4], ref.meltingTemperature, ref.temperature, ref.strainRate});
+        out << "$       cp        pc     spall        it        d1        d2        d3        d4\n";
+        row({cp, 0, 0, 0, 0, 0, 0, 0});
+        out << "$       d5\n";
+        row({0});
+        out << "*END\n";
+        if (!out) throw InputError(s.lsDynaCard + ": write failed (--lsdyna-card)");
+    }
+    if (!s.abaqusCard.empty()) {
+        std::ofstream out(cli::staged(s.abaqusCard, "--abaqus-card"));
+        out << "** " << origin << "\n*MATERIAL, NAME=JC_FIT\n*DENSITY\n" << fmt::format("{:g},\n", rho)
+            << "*ELASTIC\n" << fmt::format("{:g}, {:g}\n", s.cardModulus, s.poissonRatio)
+            << "*PLASTIC, HARDENING=JOHNSON COOK\n"
+            << fmt::format("{:g}, {:g}, {:g}, {:g}, {:g}, {:g}\n", p[0], p[1], p[2], p[4], ref.meltingTemperature,
+                           ref.temperature)
+            << "*RATE DEPENDENT, TYPE=JOHNSON COOK\n" << fmt::format("{:g}, {:g}\n", p[3], ref.strainRate);
+        if (s.specificHeat > 0) out << "*SPECIFIC HEAT\n" << fmt::format("{:g},\n", cp);
+        if (!out) throw InputError(s.abaqusCard + ": write failed (--abaqus-card)");
+    }
+}
+
 void run(const JcFitSettings& s) {
     JohnsonCookReference ref{s.referenceRate, s.referenceTemperature, s.meltingTemperature,
                              parseBelowReference(s.belowReference, "jc-fit --below-reference")};
@@ -136,6 +200,9 @@ void run(const JcFitSettings& s) {
                                 std::to_string(s.options.maxPlasticStrain),
                                 "a value above --min-plastic-strain " + std::to_string(s.options.minPlasticStrain));
     const std::vector<FlowCurve> curves = readCurves(s, ref);
+    if ((!s.lsDynaCard.empty() || !s.abaqusCard.empty()) && s.model != "original")
+        throw InputError::atKey("jc-fit (command line)", s.lsDynaCard.empty() ? "--abaqus-card" : "--lsdyna-card",
+                                "--model " + s.model, "--model original (the cards' Johnson-Cook is the original law)");
     if (s.bootstrap < 0)
         throw InputError::atKey("jc-fit (command line)", "--bootstrap", std::to_string(s.bootstrap),
                                 "a number of resamples >= 0 (0 = intervals from the residuals only)");
@@ -248,6 +315,7 @@ void run(const JcFitSettings& s) {
         problems.push_back("the modified fit's solver did not converge (" + toString(mod->summary.status) + ": " +
                            mod->summary.message + ")");
     j["problems"] = problems;
+    if (!s.lsDynaCard.empty() || !s.abaqusCard.empty()) writeCards(s, fit, ref);
     std::ofstream out(cli::staged(s.out, "--out"));
     if (!out) throw InputError(s.out + ": cannot open the file for writing (--out)");
     out << j.dump(2) << '\n';
@@ -304,6 +372,12 @@ void addJcFit(CLI::App& app) {
                     "cluster-bootstrap resamples for the intervals (curves resampled within test conditions; "
                     "default 200, 0 = from the residuals only)");
     sub->add_option("--bootstrap-seed", s->bootstrapSeed, "random seed of the bootstrap");
+    sub->add_option("--lsdyna-card", s->lsDynaCard, "write the fitted law as LS-DYNA *MAT_JOHNSON_COOK (tonne, mm, s)");
+    sub->add_option("--abaqus-card", s->abaqusCard, "write the fitted law as an Abaqus *MATERIAL (tonne, mm, s)");
+    sub->add_option("--density", s->density, "for the cards: density [kg/m^3]");
+    sub->add_option("--elastic-modulus", s->cardModulus, "for the cards: Young's modulus [MPa]");
+    sub->add_option("--poisson-ratio", s->poissonRatio, "for the cards: Poisson's ratio (default 0.3)");
+    sub->add_option("--specific-heat", s->specificHeat, "for the cards: specific heat [J/(kg K)], 0 = not written");
     sub->add_option("--max-relative-standard-error", s->options.maxRelativeStandardError,
                     "above this a parameter is reported unidentifiable [-]");
     sub->add_option("--plot", s->plot, "draw data and fit into this PNG (needs gnuplot)");

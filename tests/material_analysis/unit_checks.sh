@@ -123,5 +123,17 @@ expectAccepted jc_bootstrap fit.json $jc --curves m_replicates.csv --bootstrap 5
 grep -q '"interval_method": "cluster bootstrap' fit.json || fail "jc_bootstrap: intervals not from the bootstrap"
 grep -q '"ci95_residuals_only"' fit.json || fail "jc_bootstrap: residual-only intervals not kept beside"
 
+# Material cards: the fitted numbers in LS-DYNA's fixed 10-character fields
+# and Abaqus' keywords; refused for the modified model.
+expectAccepted jc_cards jc.k $jc --curves m_replicates.csv --bootstrap 0 --lsdyna-card jc.k --abaqus-card jc.inp \
+    --density 7800 --elastic-modulus 200000
+A=$(sed -n 's/.*"A": \([0-9.e+-]*\),*$/\1/p' fit.json | head -1)
+awk -v A="$A" 'prev ~ /^\$ +a +b/ {a = substr($0, 1, 10) + 0; if (a == 0 || (a - A) / A > 1e-4 || (A - a) / A > 1e-4) {print "A on the card " a " against the fit " A; bad = 1}; seen = 1}
+    {prev = $0} END {exit (bad || !seen)}' jc.k || fail "jc_cards: LS-DYNA card's A does not match the fit ($A)"
+grep -q '^\*PLASTIC, HARDENING=JOHNSON COOK' jc.inp || fail "jc_cards: no Abaqus Johnson-Cook plasticity"
+grep -q 'm not identified from the data, held at 1' jc.k || fail "jc_cards: the held m is not said"
+expectRefusal jc_cards_modified "--lsdyna-card.*--model original" jc2.k $jc --curves m_replicates.csv --model modified \
+    --lsdyna-card jc2.k --density 7800 --elastic-modulus 200000
+
 [ "$fails" -eq 0 ] || { echo "unit_checks: $fails failure(s)"; exit 1; }
 echo "unit_checks: all passed"
