@@ -14,6 +14,7 @@ set(BEDFLOW_MATERIAL_SOURCES
   src/JohnsonCookLaw.cpp
   src/FlowCurve.cpp
   src/JohnsonCookFit.cpp
+  src/JohnsonCookFracture.cpp
   src/ModifiedJohnsonCook.cpp
   src/Smoothing.cpp
   src/TensileTest.cpp
@@ -43,6 +44,7 @@ set(MATERIAL_ANALYSIS_APP_SOURCES
   app/Plot.cpp
   app/Outputs.cpp
   app/JcFitCommand.cpp
+  app/FractureCommand.cpp
   app/TensileCommand.cpp
   app/SynthCommand.cpp
   app/ShtbCommand.cpp

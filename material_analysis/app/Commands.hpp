@@ -9,6 +9,7 @@
 namespace bedflow::material::cli {
 
 void addJcFit(CLI::App& app);
+void addFracture(CLI::App& app);
 void addSynth(CLI::App& app);
 void addTensile(CLI::App& app);
 void addShtb(CLI::App& app);

@@ -17,7 +17,7 @@ namespace bedflow::material::cli {
 namespace {
 
 struct ShtbSettings {
-    std::string record, rig, out, summary, signal = "strain", convention = "signed", plot, alignment = "record";
+    std::string record, rig, out, summary, signal = "strain", convention = "signed", plot, plotWaves, alignment = "record";
     bool dispersionCorrection = false, compressionPositive = false, skipUnitChecks = false;
     ShtbReductionOptions options;
 };
@@ -110,6 +110,21 @@ void runShtb(ShtbSettings& s) {
     std::cout << "shtb: wrote " << s.out << " (" << r.time.size() << " rows); mean plastic strain rate "
               << r.meanPlasticStrainRate << " 1/s; equilibrium mean |1 - front/back| " << r.equilibriumMeanDeviation
               << " (" << r.equilibrium << ")" << '\n';
+    if (!s.plotWaves.empty()) {
+        std::vector<double> us(r.time.size()), front(r.time.size());
+        const double EA_A0 = rig.modulus * rig.barArea() / rig.specimenArea() / 1e6;
+        for (std::size_t k = 0; k < r.time.size(); ++k) {
+            us[k] = r.time[k] * 1e6;
+            // The front-face force as a bar strain, on the waves' axis.
+            front[k] = r.stressFrontLowPass[k] / EA_A0;
+        }
+        plotPng(s.plotWaves, "SHTB waves at the specimen faces, " + s.record + " (" + r.equilibrium + ")",
+                "time [us]", "bar strain [-]",
+                {{"incident eps_I", us, r.incident, false},
+                 {std::string("reflected eps_R") + (study ? " (magnitude)" : ""), us, r.reflected, false},
+                 {"transmitted eps_T (back face)", us, r.transmitted, false},
+                 {"eps_I + eps_R (front face, low-passed)", us, front, false}});
+    }
     if (!s.plot.empty())
         plotPng(s.plot, "SHTB " + s.record, "engineering strain [-]", "engineering stress [MPa]",
                 {{"front face E A (eI+eR)/A0, raw", r.strain, r.stressFront, false},
@@ -165,6 +180,8 @@ void addShtb(CLI::App& app) {
         ->check(CLI::IsMember({"signed", "study"}));
     sub->add_option("--equilibrium-threshold", s->options.equilibriumThreshold, "mean |1 - front/back| allowed [-]");
     sub->add_option("--plot", s->plot, "draw stress-strain into this PNG (needs gnuplot)");
+    sub->add_option("--plot-waves", s->plotWaves,
+                    "draw the waves at the specimen faces and both face forces against time into this PNG (needs gnuplot)");
     sub->add_option("--alignment", s->alignment,
                     "record (default: travel times from the pulses), bar-only (from the incident pulse between the "
                     "input gauges only) or rig (the rig file's distances and c)")

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     cli::addTensile(app);
     cli::addSensitivity(app);
     cli::addJcFit(app);
+    cli::addFracture(app);
     cli::addDimples(app);
     cli::addSynth(app);
     try {

@@ -10,6 +10,7 @@ add_executable(material_analysis_unit_tests
   ShtbTest.cpp
   ShtbIndependentRecordTest.cpp
   JohnsonCookBootstrapTest.cpp
+  JohnsonCookFractureTest.cpp
   SensitivityAndDimplesTest.cpp
 )
 target_link_libraries(material_analysis_unit_tests PRIVATE bedflow_material PNG::PNG GTest::gtest_main)
