@@ -32,6 +32,7 @@ struct JcFitSettings {
     bool skipUnitChecks = false;
     int bootstrap = 200;
     std::string lsDynaCard, abaqusCard;
+    double taylorQuinney = 0, adiabaticRate = 10; //- beta [-] (0 = isothermal), from this rate on [1/s]
     double density = 0, cardModulus = 0, poissonRatio = 0.3, specificHeat = 0; //- kg/m^3, MPa, -, J/(kg K)
     unsigned bootstrapSeed = 1;
     JohnsonCookFitOptions options;
@@ -199,7 +200,34 @@ void run(const JcFitSettings& s) {
         throw InputError::atKey("jc-fit (command line)", "--max-plastic-strain",
                                 std::to_string(s.options.maxPlasticStrain),
                                 "a value above --min-plastic-strain " + std::to_string(s.options.minPlasticStrain));
-    const std::vector<FlowCurve> curves = readCurves(s, ref);
+    if (s.taylorQuinney != 0) {
+        const std::string where = "jc-fit (command line)";
+        if (!(s.taylorQuinney > 0 && s.taylorQuinney <= 1))
+            throw InputError::atKey(where, "--taylor-quinney", fmt::format("{:g}", s.taylorQuinney),
+                                    "a fraction of plastic work turned into heat, 0 < beta <= 1 (typically 0.9)");
+        if (s.model != "original")
+            throw InputError::atKey(where, "--taylor-quinney", fmt::format("{:g}", s.taylorQuinney),
+                                    "with --model original only (the modified model's coefficients take one temperature per curve)");
+        if (!(s.density > 0 && s.density < 1e5) || !(s.specificHeat > 0))
+            throw InputError::atKey(where, s.density > 0 ? "--specific-heat" : "--density",
+                                    fmt::format("{:g}", s.density > 0 ? s.specificHeat : s.density),
+                                    "--density (kg/m^3) and --specific-heat (J/(kg K)) > 0, needed by --taylor-quinney");
+        if (!(s.adiabaticRate > 0))
+            throw InputError::atKey(where, "--adiabatic-rate", fmt::format("{:g}", s.adiabaticRate), "a strain rate > 0 (1/s)");
+    }
+    std::vector<FlowCurve> curves = readCurves(s, ref);
+    nlohmann::json heating = nlohmann::json::array();
+    if (s.taylorQuinney > 0)
+        for (auto& c : curves)
+            if (c.strainRate >= s.adiabaticRate) {
+                applyTaylorQuinney(c, s.taylorQuinney, s.density, s.specificHeat);
+                const double rise = c.temperatureAlong.empty() ? 0.0 : c.temperatureAlong.back() - c.temperature;
+                if (c.temperatureAlong.back() >= ref.meltingTemperature)
+                    throw InputError(c.name + ": the Taylor-Quinney temperature reaches " +
+                                     fmt::format("{:g} K", c.temperatureAlong.back()) + ", the melting temperature " +
+                                     fmt::format("{:g} K", ref.meltingTemperature) + "; allowed: a rise that stays below it (check --density and --specific-heat units)");
+                heating.push_back({{"file", c.name}, {"temperature_rise_K", rise}});
+            }
     if ((!s.lsDynaCard.empty() || !s.abaqusCard.empty()) && s.model != "original")
         throw InputError::atKey("jc-fit (command line)", s.lsDynaCard.empty() ? "--abaqus-card" : "--lsdyna-card",
                                 "--model " + s.model, "--model original (the cards' Johnson-Cook is the original law)");
@@ -229,6 +257,12 @@ void run(const JcFitSettings& s) {
                           std::isfinite(s.options.maxPlasticStrain) ? nlohmann::json(s.options.maxPlasticStrain)
                                                                     : nlohmann::json()};
     j["unidentifiable"] = fit.unidentifiable;
+    if (s.taylorQuinney > 0)
+        j["adiabatic_heating"] = {{"taylor_quinney_beta", s.taylorQuinney}, {"density_kg_per_m3", s.density},
+                                  {"specific_heat_J_per_kg_K", s.specificHeat},
+                                  {"from_strain_rate_per_s", s.adiabaticRate},
+                                  {"rule", "T = T_test + beta/(rho c) integral sigma d eps_p from the curve's first point"},
+                                  {"curves", heating}};
     nlohmann::json original;
     std::vector<std::string> problems; // the fit is written, but not to be trusted
     for (int k = 0; k < 5; ++k) {
@@ -337,10 +371,12 @@ void run(const JcFitSettings& s) {
                                       fmtRate(c.strainRate);
             series.push_back({label + " data", w.plasticStrain, w.trueStress, true});
             PlotSeries model{label + " fit", w.plasticStrain, {}, false};
-            const double L = ref.logRate(c.strainRate), Ts = ref.homologous(c.temperature);
-            for (double e : w.plasticStrain)
+            const double L = ref.logRate(c.strainRate);
+            for (std::size_t k = 0; k < w.plasticStrain.size(); ++k) {
+                const double e = w.plasticStrain[k], Ts = ref.homologous(w.temperatureAt(k));
                 model.y.push_back(mod ? mod->parameters.flowStress(e, L, Ts, ref.belowReference)
                                       : JohnsonCookLaw::evaluate(params.data(), e, L, Ts, ref.belowReference, nullptr));
+            }
             series.push_back(std::move(model));
         }
         plotPng(s.plot, "Johnson-Cook (" + s.model + ") fit", "equivalent plastic strain [-]",
@@ -374,10 +410,15 @@ void addJcFit(CLI::App& app) {
     sub->add_option("--bootstrap-seed", s->bootstrapSeed, "random seed of the bootstrap");
     sub->add_option("--lsdyna-card", s->lsDynaCard, "write the fitted law as LS-DYNA *MAT_JOHNSON_COOK (tonne, mm, s)");
     sub->add_option("--abaqus-card", s->abaqusCard, "write the fitted law as an Abaqus *MATERIAL (tonne, mm, s)");
-    sub->add_option("--density", s->density, "for the cards: density [kg/m^3]");
+    sub->add_option("--taylor-quinney", s->taylorQuinney,
+                    "adiabatic heating: fraction beta of plastic work turned into heat (e.g. 0.9), applied to curves at "
+                    "or above --adiabatic-rate before fitting; needs --density and --specific-heat");
+    sub->add_option("--adiabatic-rate", s->adiabaticRate, "curves at or above this strain rate heat up [1/s] (default 10)");
+    sub->add_option("--density", s->density, "for the cards and --taylor-quinney: density [kg/m^3]");
     sub->add_option("--elastic-modulus", s->cardModulus, "for the cards: Young's modulus [MPa]");
     sub->add_option("--poisson-ratio", s->poissonRatio, "for the cards: Poisson's ratio (default 0.3)");
-    sub->add_option("--specific-heat", s->specificHeat, "for the cards: specific heat [J/(kg K)], 0 = not written");
+    sub->add_option("--specific-heat", s->specificHeat,
+                    "for the cards and --taylor-quinney: specific heat [J/(kg K)]; cards: 0 = not written");
     sub->add_option("--max-relative-standard-error", s->options.maxRelativeStandardError,
                     "above this a parameter is reported unidentifiable [-]");
     sub->add_option("--plot", s->plot, "draw data and fit into this PNG (needs gnuplot)");

@@ -16,9 +16,20 @@ FlowCurve window(const FlowCurve& curve, double minPlasticStrain, double maxPlas
         if (e >= minPlasticStrain && e <= maxPlasticStrain && e > 0.0 && curve.trueStress[k] > 0.0) {
             out.plasticStrain.push_back(e);
             out.trueStress.push_back(curve.trueStress[k]);
+            if (!curve.temperatureAlong.empty()) out.temperatureAlong.push_back(curve.temperatureAlong[k]);
         }
     }
     return out;
+}
+
+void applyTaylorQuinney(FlowCurve& c, double beta, double density, double specificHeat) {
+    c.temperatureAlong.assign(c.plasticStrain.size(), c.temperature);
+    double heat = 0; // [J/m^3]
+    for (std::size_t k = 1; k < c.plasticStrain.size(); ++k) {
+        const double de = c.plasticStrain[k] - c.plasticStrain[k - 1];
+        if (de > 0) heat += 0.5 * (c.trueStress[k] + c.trueStress[k - 1]) * 1e6 * de;
+        c.temperatureAlong[k] = c.temperature + beta * heat / (density * specificHeat);
+    }
 }
 
 namespace {

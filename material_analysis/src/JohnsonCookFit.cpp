@@ -31,8 +31,17 @@ constexpr int kM = 4;
 struct PreparedCurve {
     FlowCurve curve;
     double logRate;     //- ln(epsdot/epsdot0)
-    double homologous;  //- T*
+    double homologous;  //- T* at the test temperature
+    std::vector<double> homologousAlong; //- T* per point (adiabatic), else empty
+    double homologousAt(std::size_t k) const { return homologousAlong.empty() ? homologous : homologousAlong[k]; }
 };
+
+PreparedCurve prepared(const FlowCurve& c, const JohnsonCookReference& reference, const JohnsonCookFitOptions& options) {
+    PreparedCurve pc{window(c, options.minPlasticStrain, options.maxPlasticStrain), reference.logRate(c.strainRate),
+                     reference.homologous(c.temperature), {}};
+    for (double T : pc.curve.temperatureAlong) pc.homologousAlong.push_back(reference.homologous(T));
+    return pc;
+}
 
 // Relative residuals of one curve with analytic derivatives.
 class CurveResidual final : public ceres::CostFunction {
@@ -47,7 +56,7 @@ public:
         const auto& eps = c_.curve.plasticStrain;
         const auto& sig = c_.curve.trueStress;
         for (std::size_t k = 0; k < eps.size(); ++k) {
-            const double s = JohnsonCookLaw::evaluate(params, eps[k], c_.logRate, c_.homologous,
+            const double s = JohnsonCookLaw::evaluate(params, eps[k], c_.logRate, c_.homologousAt(k),
                                                       rule_, J ? g : nullptr);
             r[k] = (s - sig[k]) / sig[k];
             if (J)
@@ -146,7 +155,7 @@ Covariance covariance(const std::vector<PreparedCurve>& curves, const double* p,
     double g[kParameters];
     for (const auto& c : curves)
         for (std::size_t k = 0; k < c.curve.plasticStrain.size(); ++k) {
-            JohnsonCookLaw::evaluate(p, c.curve.plasticStrain[k], c.logRate, c.homologous, rule, g);
+            JohnsonCookLaw::evaluate(p, c.curve.plasticStrain[k], c.logRate, c.homologousAt(k), rule, g);
             Eigen::VectorXd row(q);
             for (int a = 0; a < q; ++a) {
                 const double s = std::abs(p[idx[a]]) > 1e-12 ? std::abs(p[idx[a]]) : 1.0;
@@ -179,10 +188,11 @@ Covariance covariance(const std::vector<PreparedCurve>& curves, const double* p,
 } // namespace
 
 double meanRelativeError(const FlowCurve& c, const double* p, const JohnsonCookReference& ref) {
-    const double L = ref.logRate(c.strainRate), Ts = ref.homologous(c.temperature);
+    const double L = ref.logRate(c.strainRate);
     double sum = 0;
     for (std::size_t k = 0; k < c.plasticStrain.size(); ++k) {
-        const double s = JohnsonCookLaw::evaluate(p, c.plasticStrain[k], L, Ts, ref.belowReference, nullptr);
+        const double s = JohnsonCookLaw::evaluate(p, c.plasticStrain[k], L, ref.homologous(c.temperatureAt(k)),
+                                                  ref.belowReference, nullptr);
         sum += std::abs(s - c.trueStress[k]) / c.trueStress[k];
     }
     return c.plasticStrain.empty() ? 0.0 : sum / c.plasticStrain.size();
@@ -199,8 +209,7 @@ JohnsonCookFitResult fitJohnsonCook(const std::vector<FlowCurve>& input,
     curves.reserve(input.size());
     std::size_t points = 0;
     for (const auto& c : input) {
-        PreparedCurve pc{window(c, options.minPlasticStrain, options.maxPlasticStrain),
-                         reference.logRate(c.strainRate), reference.homologous(c.temperature)};
+        PreparedCurve pc = prepared(c, reference, options);
         if (pc.curve.plasticStrain.size() < 4)
             throw InputError(c.name + ": " + std::to_string(pc.curve.plasticStrain.size()) +
                              " points with plastic strain in [" +

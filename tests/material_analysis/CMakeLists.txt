@@ -11,6 +11,7 @@ add_executable(material_analysis_unit_tests
   ShtbIndependentRecordTest.cpp
   JohnsonCookBootstrapTest.cpp
   JohnsonCookFractureTest.cpp
+  JohnsonCookAdiabaticTest.cpp
   SensitivityAndDimplesTest.cpp
 )
 target_link_libraries(material_analysis_unit_tests PRIVATE bedflow_material PNG::PNG GTest::gtest_main)

@@ -15,6 +15,7 @@ fail() { echo "unit_checks: FAIL: $*"; fails=$((fails + 1)); }
 # expectRefusal NAME REGEX OUTPUT ARGS...: exit 2, message, OUTPUT not written.
 expectRefusal() {
     name=$1 regex=$2 output=$3; shift 3
+    rm -f "$output"
     out=$("$app" "$@" 2>&1); rc=$?
     if [ "$rc" -ne 2 ]; then fail "$name: exit code $rc, expected 2: $out"; return; fi
     if ! printf '%s' "$out" | grep -q -E -- "$regex"; then fail "$name: message does not match '$regex': $out"; return; fi
@@ -122,6 +123,12 @@ printf 'file,strain_rate,temperature\nc1.csv,1,293\nc1r.csv,1,293\nc2.csv,350,29
 expectAccepted jc_bootstrap fit.json $jc --curves m_replicates.csv --bootstrap 50
 grep -q '"interval_method": "cluster bootstrap' fit.json || fail "jc_bootstrap: intervals not from the bootstrap"
 grep -q '"ci95_residuals_only"' fit.json || fail "jc_bootstrap: residual-only intervals not kept beside"
+
+# Taylor-Quinney heating: needs density and heat capacity; the fast curve heats.
+expectRefusal jc_taylor_quinney_needs_density "--density.*needed by --taylor-quinney" fit.json $jc --curves m_replicates.csv \
+    --taylor-quinney 0.9
+expectAccepted jc_taylor_quinney fit.json $jc --curves m_replicates.csv --bootstrap 0 --taylor-quinney 0.9 --density 7800 --specific-heat 477
+grep -q '"temperature_rise_K"' fit.json || fail "jc_taylor_quinney: no temperature rise reported"
 
 # Material cards: the fitted numbers in LS-DYNA's fixed 10-character fields
 # and Abaqus' keywords; refused for the modified model.

@@ -12,7 +12,17 @@ struct FlowCurve {
     double temperature = 0.0;         //- test temperature [K]
     std::vector<double> plasticStrain; //- equivalent plastic strain [-]
     std::vector<double> trueStress;    //- true stress [MPa]
+    //- Temperature at each point [K] when the test heated up (adiabatic);
+    //- empty: isothermal at `temperature`.
+    std::vector<double> temperatureAlong;
+
+    double temperatureAt(std::size_t k) const { return temperatureAlong.empty() ? temperature : temperatureAlong[k]; }
 };
+
+//- Taylor-Quinney heating of an adiabatic test: T(eps_p) = T0 + beta/(rho c)
+//- integral sigma d eps_p (trapezoidal, from the first point, sigma in MPa,
+//- rho in kg/m^3, c in J/(kg K)); fills curve.temperatureAlong.
+void applyTaylorQuinney(FlowCurve& curve, double beta, double density, double specificHeat);
 
 //- Points of `curve` with min <= plasticStrain <= max (the fit window).
 FlowCurve window(const FlowCurve& curve, double minPlasticStrain, double maxPlasticStrain);
