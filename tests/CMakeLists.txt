@@ -18,7 +18,7 @@ set(BEDFLOW_TEST_KINDS   # kind|regex|regex...: the first rule that matches wins
   "smoke|runs_voigt|tutorial_orifice_dem_smoke"
   "validation|advisor_gas_terminal_speed"
   "badInput|bad_input|badInput|unit_checks|errorMessages|badRotation|advisor_refuses|advisor_warn_mode|advisor_accepts|driver_interrupt"
-  "consistency|consistency\\.|np1VsNp|ranks_1v2|restart|turbulenceLaminar|explicitMomentum|layeredPour|wallProbes|frozen_pairs|frozen_wall|frozen_list|static_bed_same|outputs_continue|staticBedSmoke|coupling\\.gasStep|voigt_matches_hooke|channel\\.np2|jc_fit_contract|sus821l1|exchange\\.np|momentumExchange"
+  "consistency|consistency\\.|np1VsNp|ranks_1v2|restart|turbulenceLaminar|explicitMomentum|layeredPour|wallProbes|frozen_pairs|frozen_wall|frozen_list|static_bed_same|outputs_continue|staticBedSmoke|coupling\\.gasStep|voigt_matches_hooke|channel\\.np2|jc_fit_contract|sus821l1|shtb_batch|exchange\\.np|momentumExchange"
   "validation|validation\\.|voigt_impact|drop_restitution|holdup_known|sensor_planes|inject_|rolling_contact|contact_force_and|paraview|blockageDetector|extremes|nonOrthogonal|channel\\.serial|singlePhase\\.quick"
   "smoke|smoke|Smoke|quick$|fullStretch|driver_command_line|asan_good_paths|plot_without_gnuplot|peerParse")
 

@@ -13,6 +13,7 @@ void addFracture(CLI::App& app);
 void addSynth(CLI::App& app);
 void addTensile(CLI::App& app);
 void addShtb(CLI::App& app);
+void addShtbBatch(CLI::App& app);
 void addSensitivity(CLI::App& app);
 void addDimples(CLI::App& app);
 

@@ -119,11 +119,15 @@ nlohmann::json estimateJson(const ParameterEstimate& e) {
     return j;
 }
 
-nlohmann::json curvesJson(const std::vector<CurveFitError>& curves) {
+nlohmann::json curvesJson(const std::vector<CurveFitError>& curves, const std::vector<FlowCurve>& input) {
     nlohmann::json list = nlohmann::json::array();
-    for (const auto& c : curves)
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const auto& c = curves[i];
+        const std::size_t rows = i < input.size() ? input[i].plasticStrain.size() : c.points;
         list.push_back({{"file", c.name}, {"strain_rate", c.strainRate}, {"temperature", c.temperature},
-                        {"points", c.points}, {"relative_error", c.relativeError}});
+                        {"points", c.points}, {"rows_in_file", rows}, {"rows_left_out", rows - c.points},
+                        {"relative_error", c.relativeError}});
+    }
     return list;
 }
 
@@ -322,7 +326,7 @@ void run(const JcFitSettings& s) {
         j["iterations"] = fit.summary.iterations;
         j["residual_standard_deviation"] = fit.summary.residualStandardDeviation;
         j["points"] = fit.summary.points;
-        j["curves"] = curvesJson(fit.curves);
+        j["curves"] = curvesJson(fit.curves, curves);
     } else {
         mod = std::make_unique<ModifiedJohnsonCookFitResult>(fitModifiedJohnsonCook(curves, ref, fit, s.options));
         const auto& p = mod->parameters;
@@ -343,7 +347,49 @@ void run(const JcFitSettings& s) {
         j["iterations"] = mod->summary.iterations;
         j["residual_standard_deviation"] = mod->summary.residualStandardDeviation;
         j["points"] = mod->summary.points;
-        j["curves"] = curvesJson(mod->curves);
+        j["curves"] = curvesJson(mod->curves, curves);
+        // The 12 coefficients' intervals from the same cluster bootstrap: the
+        // original fit (its held set) and the modified fit on each resample.
+        if (boot.possible) {
+            std::vector<std::string> names;
+            std::vector<double> best;
+            for (const char* x : {"A", "B", "n"})
+                for (int k = 0; k < 4; ++k) {
+                    names.push_back(x + std::to_string(k));
+                    const auto& arr = *x == 'A' ? p.A : *x == 'B' ? p.B : p.n;
+                    best.push_back(arr[k]);
+                }
+            JohnsonCookFitOptions o = s.options;
+            o.holdC = fit.estimates[3].held;
+            o.holdM = fit.estimates[4].held;
+            o.judgeIdentifiability = false;
+            const ClusterBootstrap mb = clusterBootstrap(
+                curves, best,
+                [&](const std::vector<FlowCurve>& sample) -> std::optional<std::vector<double>> {
+                    const JohnsonCookFitResult orig = fitJohnsonCook(sample, ref, o);
+                    const ModifiedJohnsonCookFitResult r = fitModifiedJohnsonCook(sample, ref, orig, o);
+                    if (r.summary.status == FitStatus::Failed) return std::nullopt;
+                    std::vector<double> v;
+                    for (const auto* arr : {&r.parameters.A, &r.parameters.B, &r.parameters.n})
+                        v.insert(v.end(), arr->begin(), arr->end());
+                    return v;
+                },
+                {s.bootstrap, s.bootstrapSeed}, s.options.maxRelativeStandardError);
+            nlohmann::json iv;
+            for (std::size_t k = 0; k < names.size(); ++k)
+                iv[names[k]] = {{"value", best[k]}, {"standard_error", mb.intervals[k].standardError},
+                                {"ci95", {mb.intervals[k].lower95, mb.intervals[k].upper95}}};
+            j["coefficient_intervals"] = iv;
+            j["coefficient_intervals_method"] =
+                fmt::format("cluster bootstrap, {} resamples ({} failed), widened by {:.3f}", mb.resamples,
+                            mb.failedResamples, mb.widening);
+            if (mb.failedResamples > s.bootstrap / 10)
+                problems.push_back(fmt::format("{} of {} bootstrap resamples of the modified fit failed", mb.failedResamples,
+                                               s.bootstrap));
+        } else {
+            j["coefficient_intervals"] = nullptr;
+            j["coefficient_intervals_method"] = "none: " + (s.bootstrap > 0 ? boot.reason : std::string("--bootstrap 0"));
+        }
     }
     if (mod && mod->summary.status != FitStatus::Converged)
         problems.push_back("the modified fit's solver did not converge (" + toString(mod->summary.status) + ": " +
@@ -358,6 +404,15 @@ void run(const JcFitSettings& s) {
 
     std::cout << "jc-fit (" << s.model << "): " << toString(fit.summary.status) << ", "
               << curves.size() << " curves, " << fit.summary.points << " points; wrote " << s.out << '\n';
+    std::size_t rows = 0, used = 0;
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        rows += curves[i].plasticStrain.size();
+        used += fit.curves[i].points;
+    }
+    if (rows > used)
+        std::cout << "jc-fit: " << rows - used << " of " << rows << " rows left out (outside the fit window: plastic strain in ["
+                  << s.options.minPlasticStrain << ", " << s.options.maxPlasticStrain
+                  << "] and > 0, stress > 0; per curve in " << s.out << ")\n";
     for (const auto& name : fit.unidentifiable)
         std::cout << "jc-fit: " << name
                   << " is unidentifiable from these data (covariance); it is held, not fitted\n";

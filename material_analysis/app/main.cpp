@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     app.failure_message(CLI::FailureMessage::help);
     namespace cli = bedflow::material::cli;
     cli::addShtb(app);
+    cli::addShtbBatch(app);
     cli::addTensile(app);
     cli::addSensitivity(app);
     cli::addJcFit(app);

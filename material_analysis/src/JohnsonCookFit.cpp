@@ -318,12 +318,11 @@ JohnsonCookFitResult fitJohnsonCook(const std::vector<FlowCurve>& input,
     return result;
 }
 
-JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
-                                          const JohnsonCookReference& reference,
-                                          const JohnsonCookFitOptions& options,
-                                          const JohnsonCookFitResult& full,
-                                          const BootstrapOptions& bootstrap) {
-    JohnsonCookBootstrap out;
+ClusterBootstrap clusterBootstrap(const std::vector<FlowCurve>& curves, const std::vector<double>& best,
+                                  const std::function<std::optional<std::vector<double>>(const std::vector<FlowCurve>&)>& refit,
+                                  const BootstrapOptions& bootstrap, double maxRse) {
+    ClusterBootstrap out;
+    out.intervals.resize(best.size());
     // Conditions: same temperature (0.5 K), rates within a factor 1.25.
     std::vector<std::vector<std::size_t>> groups;
     for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -346,7 +345,6 @@ JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
             ++out.replicatedConditions;
             sizes += g.size();
         }
-    for (int j = 0; j < kParameters; ++j) out.intervals[j].held = full.estimates[j].held;
     if (out.replicatedConditions == 0) {
         out.reason = "one curve per test condition: specimen-to-specimen scatter cannot be estimated";
         return out;
@@ -354,13 +352,8 @@ JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
     out.possible = true;
     const double k = sizes / out.replicatedConditions;
     out.widening = std::sqrt(k / (k - 1));
-
-    JohnsonCookFitOptions o = options;
-    o.holdC = full.estimates[kC].held;
-    o.holdM = full.estimates[kM].held;
-    o.judgeIdentifiability = false;
     std::mt19937 random(bootstrap.seed);
-    std::array<std::vector<double>, kParameters> draws;
+    std::vector<std::vector<double>> draws(best.size());
     for (int b = 0; b < bootstrap.resamples; ++b) {
         std::vector<FlowCurve> sample;
         sample.reserve(curves.size());
@@ -368,25 +361,28 @@ JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
             std::uniform_int_distribution<std::size_t> pick(0, g.size() - 1);
             for (std::size_t n = 0; n < g.size(); ++n) sample.push_back(curves[g[pick(random)]]);
         }
-        const JohnsonCookFitResult r = fitJohnsonCook(sample, reference, o);
-        if (r.summary.status == FitStatus::Failed) {
+        std::optional<std::vector<double>> p;
+        try {
+            p = refit(sample);
+        } catch (const InputError&) {
+            p.reset(); // a resample the fit refuses (e.g. too few directions) counts as failed
+        }
+        if (!p) {
             ++out.failedResamples;
             continue;
         }
-        const auto p = r.parameters.asArray();
-        for (int j = 0; j < kParameters; ++j) draws[j].push_back(p[j]);
+        for (std::size_t j = 0; j < best.size(); ++j) draws[j].push_back((*p)[j]);
     }
     out.resamples = bootstrap.resamples - out.failedResamples;
-    const auto best = full.parameters.asArray();
-    for (int j = 0; j < kParameters; ++j) {
+    for (std::size_t j = 0; j < best.size(); ++j) {
         auto& iv = out.intervals[j];
-        if (iv.held || draws[j].size() < 2) {
+        std::vector<double> d = draws[j];
+        if (d.size() < 2) {
             iv.identifiable = false;
             iv.standardError = std::numeric_limits<double>::infinity();
             iv.lower95 = iv.upper95 = best[j];
             continue;
         }
-        std::vector<double> d = draws[j];
         std::sort(d.begin(), d.end());
         auto quantile = [&d](double q) {
             const double x = q * (d.size() - 1);
@@ -400,7 +396,48 @@ JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
         iv.lower95 = best[j] + out.widening * (quantile(0.025) - best[j]);
         iv.upper95 = best[j] + out.widening * (quantile(0.975) - best[j]);
         const double scale = std::abs(best[j]) > 1e-12 ? std::abs(best[j]) : 1.0;
-        iv.identifiable = iv.standardError / scale <= options.maxRelativeStandardError;
+        iv.identifiable = iv.standardError / scale <= maxRse;
+    }
+    return out;
+}
+
+JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
+                                          const JohnsonCookReference& reference,
+                                          const JohnsonCookFitOptions& options,
+                                          const JohnsonCookFitResult& full,
+                                          const BootstrapOptions& bootstrap) {
+    JohnsonCookFitOptions o = options;
+    o.holdC = full.estimates[kC].held;
+    o.holdM = full.estimates[kM].held;
+    o.judgeIdentifiability = false;
+    const auto bestArray = full.parameters.asArray();
+    const std::vector<double> best(bestArray.begin(), bestArray.end());
+    const ClusterBootstrap c = clusterBootstrap(
+        curves, best,
+        [&](const std::vector<FlowCurve>& sample) -> std::optional<std::vector<double>> {
+            const JohnsonCookFitResult r = fitJohnsonCook(sample, reference, o);
+            if (r.summary.status == FitStatus::Failed) return std::nullopt;
+            const auto p = r.parameters.asArray();
+            return std::vector<double>(p.begin(), p.end());
+        },
+        bootstrap, options.maxRelativeStandardError);
+    JohnsonCookBootstrap out;
+    out.possible = c.possible;
+    out.reason = c.reason;
+    out.resamples = c.resamples;
+    out.failedResamples = c.failedResamples;
+    out.conditions = c.conditions;
+    out.replicatedConditions = c.replicatedConditions;
+    out.widening = c.widening;
+    for (int j = 0; j < kParameters; ++j) {
+        out.intervals[j] = c.intervals.empty() ? BootstrapInterval{} : c.intervals[j];
+        if (full.estimates[j].held) {
+            out.intervals[j] = BootstrapInterval{};
+            out.intervals[j].held = true;
+            out.intervals[j].identifiable = false;
+            out.intervals[j].standardError = std::numeric_limits<double>::infinity();
+            out.intervals[j].lower95 = out.intervals[j].upper95 = best[j];
+        }
     }
     return out;
 }

@@ -320,4 +320,16 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
     return r;
 }
 
+std::size_t cutAtUnloading(ShtbReductionResult& r) {
+    if (r.strain.empty()) return 0;
+    const std::size_t keep =
+        static_cast<std::size_t>(std::max_element(r.strain.begin(), r.strain.end()) - r.strain.begin()) + 1;
+    const std::size_t removed = r.strain.size() - keep;
+    for (std::vector<double>* v : {&r.time, &r.incident, &r.reflected, &r.transmitted, &r.strainRate, &r.strainRate1Wave,
+                                   &r.strain, &r.strain1Wave, &r.stressBack, &r.stressFront, &r.stressMean,
+                                   &r.stressFrontLowPass, &r.equilibriumRatio})
+        if (v->size() > keep) v->resize(keep);
+    return removed;
+}
+
 } // namespace bedflow::material

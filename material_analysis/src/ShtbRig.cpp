@@ -96,12 +96,33 @@ ShtbRig ShtbRig::read(const std::string& file, bool unitChecks) {
         r.specimenWidth = s.number("width_m", 0.0, "m");
         r.specimenThickness = s.number("thickness_m", 0.0, "m");
     }
+    // The rig's bridge, then per gauge (its own calibration; unset keys
+    // from the rig's bridge).
+    auto readBridge = [&file](const detail::JsonInput& b, const std::optional<Bridge>& base) {
+        b.allowOnly({"type", "gauge_factor", "gain", "excitation_V"});
+        Bridge br = base.value_or(Bridge{});
+        const std::string baseType = br.type == BridgeType::Quarter ? "quarter" : br.type == BridgeType::Half ? "half" : "full";
+        const std::string t = b.text("type", {"quarter", "half", "full"}, base ? baseType : "half");
+        br.type = t == "quarter" ? BridgeType::Quarter : t == "half" ? BridgeType::Half : BridgeType::Full;
+        if (base) {
+            br.gaugeFactor = b.number("gauge_factor", br.gaugeFactor, 0.0, "-");
+            br.gain = b.number("gain", br.gain, 0.0, "-");
+            br.excitation = b.number("excitation_V", br.excitation, 0.0, "V");
+        } else {
+            br.gaugeFactor = b.number("gauge_factor", 0.0, "-");
+            br.gain = b.number("gain", 0.0, "-");
+            br.excitation = b.number("excitation_V", 0.0, "V");
+        }
+        (void)file;
+        return br;
+    };
+    if (root.has("bridge")) r.bridge = readBridge(detail::JsonInput(file, root.at("bridge"), "bridge"), std::nullopt);
     const auto& gauges = root.at("gauges");
     if (!gauges.is_array())
         throw InputError::atKey(file, "gauges", gauges.dump(), "a list of {\"name\", \"bar\", \"distance_m\"}");
     for (std::size_t k = 0; k < gauges.size(); ++k) {
         const detail::JsonInput g(file, gauges[k], "gauges[" + std::to_string(k) + "]");
-        g.allowOnly({"name", "bar", "distance_m"});
+        g.allowOnly({"name", "bar", "distance_m", "bridge"});
         StrainGauge sg;
         const auto& name = g.at("name");
         if (!name.is_string() || name.get<std::string>().empty())
@@ -110,20 +131,11 @@ ShtbRig ShtbRig::read(const std::string& file, bool unitChecks) {
         sg.bar = g.text("bar", {"input", "output"}, "") == "input" ? BarSide::Input : BarSide::Output;
         if (!g.has("bar")) throw InputError(file + ": missing key '" + g.path("bar") + "'; allowed: input, output");
         sg.distance = g.number("distance_m", 0.0, "m");
+        if (g.has("bridge"))
+            sg.bridge = readBridge(detail::JsonInput(file, g.at("bridge"), g.path("bridge")), r.bridge);
         r.gauges.push_back(sg);
     }
     r.stations(file);
-    if (root.has("bridge")) {
-        const detail::JsonInput b(file, root.at("bridge"), "bridge");
-        b.allowOnly({"type", "gauge_factor", "gain", "excitation_V"});
-        Bridge br;
-        const std::string t = b.text("type", {"quarter", "half", "full"}, "half");
-        br.type = t == "quarter" ? BridgeType::Quarter : t == "half" ? BridgeType::Half : BridgeType::Full;
-        br.gaugeFactor = b.number("gauge_factor", 0.0, "-");
-        br.gain = b.number("gain", 0.0, "-");
-        br.excitation = b.number("excitation_V", 0.0, "V");
-        r.bridge = br;
-    }
     if (unitChecks) r.checkUnits(file);
     return r;
 }
@@ -153,6 +165,11 @@ void ShtbRig::checkUnits(const std::string& file) const {
         throw InputError::atKey(file, "bar.modulus_Pa", fmt::format("{:g}", modulus),
                                 fmt::format("Pa, at least 1e9 for a bar: it looks like {} ({:g} Pa?){}",
                                             modulus < 1e4 ? "GPa" : "MPa", modulus * (modulus < 1e4 ? 1e9 : 1e6), skip));
+}
+
+const Bridge* ShtbRig::bridgeFor(const StrainGauge& g) const {
+    if (g.bridge) return &*g.bridge;
+    return bridge ? &*bridge : nullptr;
 }
 
 ShtbRig ShtbRig::study() {

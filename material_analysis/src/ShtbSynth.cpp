@@ -68,7 +68,7 @@ double lawEngineeringStress(const SpecimenLaw& law, double e, double rate, doubl
 
 SyntheticShtbRecord synthesizeShtb(const ShtbRig& rig, const SpecimenLaw& law, const ShtbSynthOptions& o) {
     const auto st = rig.stations("synth shtb (rig)");
-    if (o.voltages && !rig.bridge)
+    if (o.voltages && !(rig.bridgeFor(*st.far) && rig.bridgeFor(*st.near) && rig.bridgeFor(*st.output)))
         throw InputError("synth shtb: --voltages needs a 'bridge' in the rig file; allowed: add "
                          "{\"type\", \"gauge_factor\", \"gain\", \"excitation_V\"}");
     if (o.specimenElements < 1 || o.specimenElements > 200)
@@ -125,7 +125,7 @@ SyntheticShtbRecord synthesizeShtb(const ShtbRig& rig, const SpecimenLaw& law, c
         std::vector<double> rec;
         for (double t = recordStart; t <= recordEnd; t += o.samplingInterval) {
             const double strain = interpolateUniform(fine, dt, t) + offset + o.noise * peak * gauss(rng);
-            rec.push_back(o.voltages ? rig.bridge->volts(strain) : strain);
+            rec.push_back(o.voltages ? rig.bridgeFor(*g)->volts(strain) : strain);
         }
         out.gauges[g->name] = std::move(rec);
     }

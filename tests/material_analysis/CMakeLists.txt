@@ -110,6 +110,11 @@ add_test(NAME material.case.unit_checks
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit_checks.sh $<TARGET_FILE:material-analysis> ${CMAKE_CURRENT_BINARY_DIR}/unit_checks)
 set_tests_properties(material.case.unit_checks PROPERTIES LABELS case)
 
+# Batch reduction with replicate averaging; per-channel bridge calibration.
+add_test(NAME material.case.shtb_batch
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/shtb_batch.sh $<TARGET_FILE:material-analysis> ${CMAKE_CURRENT_BINARY_DIR}/shtb_batch)
+set_tests_properties(material.case.shtb_batch PROPERTIES LABELS case)
+
 # --plot without gnuplot on PATH: a notice, not a failure (exit 0, fit written).
 add_test(NAME material.case.plot_without_gnuplot
   COMMAND /bin/sh -c "out=$(PATH=/nonexistent-for-this-test \"$0\" jc-fit --curves manifest_ok.csv --reference-rate 1 --reference-temperature 293 --melting-temperature 1700 --out \"$1/fit-plot.json\" --plot \"$1/fit.png\" 2>&1) || { echo \"exit code $?: $out\"; exit 1; }; echo \"$out\"; echo \"$out\" | grep -q 'notice: gnuplot not found' && test -s \"$1/fit-plot.json\""

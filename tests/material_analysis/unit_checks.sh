@@ -124,6 +124,12 @@ expectAccepted jc_bootstrap fit.json $jc --curves m_replicates.csv --bootstrap 5
 grep -q '"interval_method": "cluster bootstrap' fit.json || fail "jc_bootstrap: intervals not from the bootstrap"
 grep -q '"ci95_residuals_only"' fit.json || fail "jc_bootstrap: residual-only intervals not kept beside"
 
+# The modified model's coefficients get bootstrap intervals too.
+for f in c1 c1r c2 c2r; do awk -F, -v OFS=, 'NR == 1 {print; next} {print $1, $2 * 0.93}' $f.csv > ${f}_hot.csv; done
+printf 'file,strain_rate,temperature\nc1.csv,1,293\nc1r.csv,1,293\nc2.csv,350,293\nc2r.csv,350,293\nc1_hot.csv,1,400\nc1r_hot.csv,1,400\nc2_hot.csv,350,400\nc2r_hot.csv,350,400\n' > m_modified.csv
+expectAccepted jc_modified_bootstrap fit.json $jc --curves m_modified.csv --model modified --bootstrap 30
+grep -q '"coefficient_intervals_method": "cluster bootstrap' fit.json || fail "jc_modified_bootstrap: no coefficient intervals"
+
 # Taylor-Quinney heating: needs density and heat capacity; the fast curve heats.
 expectRefusal jc_taylor_quinney_needs_density "--density.*needed by --taylor-quinney" fit.json $jc --curves m_replicates.csv \
     --taylor-quinney 0.9

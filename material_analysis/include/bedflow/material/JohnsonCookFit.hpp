@@ -18,6 +18,8 @@
 #include "bedflow/material/JohnsonCookLaw.hpp"
 
 #include <array>
+#include <functional>
+#include <optional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -123,6 +125,20 @@ struct JohnsonCookBootstrap {
     double widening = 1.0;                  //- sqrt(k/(k-1))
     std::array<BootstrapInterval, 5> intervals;
 };
+
+//- The same resampling for any fit: `refit` returns the parameters fitted to
+//- a resample (nullopt: the fit failed), `best` those of the full data.
+struct ClusterBootstrap {
+    bool possible = false;
+    std::string reason;
+    int resamples = 0, failedResamples = 0;
+    std::size_t conditions = 0, replicatedConditions = 0;
+    double widening = 1.0;
+    std::vector<BootstrapInterval> intervals; //- one per parameter of `best`
+};
+ClusterBootstrap clusterBootstrap(const std::vector<FlowCurve>& curves, const std::vector<double>& best,
+                                  const std::function<std::optional<std::vector<double>>(const std::vector<FlowCurve>&)>& refit,
+                                  const BootstrapOptions& bootstrap, double maxRelativeStandardError);
 
 JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
                                           const JohnsonCookReference& reference,

@@ -116,6 +116,11 @@ struct ShtbReductionResult {
 
 //- `strains`: one signed strain record (tension positive) per rig gauge name,
 //- sampled at `time` (uniform, increasing) [s]. `recordName` for messages.
+//- Keep the loading part only: every per-sample series up to the largest
+//- engineering strain (after it the specimen unloads as the pulse ends).
+//- Returns the number of samples removed.
+std::size_t cutAtUnloading(ShtbReductionResult& r);
+
 ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& time,
                                const std::map<std::string, std::vector<double>>& strains,
                                const ShtbReductionOptions& options, const std::string& recordName);

@@ -9,6 +9,8 @@
 //   "gauges": [{"name": "gauge_0", "bar": "input", "distance_m": 1.5}, ...],
 //   "bridge": {"type": "half", "gauge_factor": 110, "gain": 10, "excitation_V": 2}
 // }
+// A gauge may carry its own "bridge" (any of the same keys; the rest from
+// the rig's): channels with different gauge factors or amplifier gains.
 //
 // distance_m is measured from the gauge to the specimen face of its bar.
 // wave_speed_m_per_s is optional: without it c = sqrt(E/rho) (the study's
@@ -25,12 +27,6 @@ namespace bedflow::material {
 
 enum class BarSide { Input, Output };
 
-struct StrainGauge {
-    std::string name;   //- record column
-    BarSide bar = BarSide::Input;
-    double distance = 0.0; //- from the specimen face [m]
-};
-
 enum class BridgeType { Quarter, Half, Full };
 
 struct Bridge {
@@ -43,6 +39,13 @@ struct Bridge {
     double strain(double volts) const;
     //- Inverse of strain() (used by synth).
     double volts(double strain) const;
+};
+
+struct StrainGauge {
+    std::string name;   //- record column
+    BarSide bar = BarSide::Input;
+    double distance = 0.0; //- from the specimen face [m]
+    std::optional<Bridge> bridge; //- this channel's calibration, if it has its own
 };
 
 struct ShtbRig {
@@ -77,6 +80,10 @@ struct ShtbRig {
         const StrainGauge* output;
     };
     Stations stations(const std::string& file) const;
+
+    //- The calibration of a gauge's channel: its own, else the rig's (null
+    //- if neither).
+    const Bridge* bridgeFor(const StrainGauge& g) const;
 
     //- unitChecks: refuse lengths that look like millimetres and a modulus
     //- that looks like GPa or MPa (InputError naming the key).
