@@ -44,12 +44,12 @@ double crossingTime(const std::vector<double>& t, const std::vector<double>& y, 
 
 std::string num(double v) { return fmt::format("{:.6g}", v); }
 
-} // namespace
+using Strains = std::map<std::string, std::vector<double>>;
 
-ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& time,
-                               const std::map<std::string, std::vector<double>>& strains,
-                               const ShtbReductionOptions& o, const std::string& name) {
-    const auto st = rig.stations(name + " (rig)");
+// The record's sampling step, once the record is known usable: enough
+// samples, in seconds, uniform, a column per gauge.
+double checkedStep(const ShtbRig::Stations& st, const std::vector<double>& time, const Strains& strains,
+                   const ShtbReductionOptions& o, const std::string& name) {
     const std::size_t n = time.size();
     if (n < 16)
         throw InputError::atLine(name, 0, "", std::to_string(n) + " rows", "at least 16 samples");
@@ -67,14 +67,17 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
     for (const StrainGauge* g : {st.far, st.near, st.output})
         if (!strains.count(g->name))
             throw InputError(name + ": no column '" + g->name + "' for the rig's gauge; allowed: one column per rig gauge");
+    return dt;
+}
 
-    ShtbReductionResult r;
-    r.waveSpeed = rig.waveSpeed;
-    r.waveSpeedSource = rig.waveSpeedSource();
-    const double c = rig.waveSpeed;
-    const double sampling = 1.0 / dt;
-
-
+// The gauge signals with their zero offsets removed (the pre-trigger window
+// is found on the far gauge, which sees the pulse first), refused without a
+// usable tensile pulse or in the wrong units, then low-passed; fills the
+// offsets, arrivals and pre-trigger length of r.
+Strains zeroedSignals(const ShtbRig::Stations& st, const std::vector<double>& time, const Strains& strains,
+                      const ShtbReductionOptions& o, const std::string& name, double sampling,
+                      ShtbReductionResult& r) {
+    const std::string skip = " (or --skip-unit-checks if it is right)";
     std::map<std::string, std::vector<double>> raw;
     for (const StrainGauge* g : {st.far, st.near, st.output}) {
         raw[g->name] = strains.at(g->name);
@@ -133,6 +136,76 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
         r.gaugeArrival[g->name] = time[pulseStart(x)];
         sig[g->name] = std::move(x);
     }
+    return sig;
+}
+
+// Force equilibrium on low-passed face forces (with Record alignment judged
+// aligned both ways, see ShtbReduction.hpp); fills r's verdict and warnings.
+void judgeEquilibrium(ShtbReductionResult& r, const ShtbReductionOptions& o, double sampling, const std::string& farName,
+                      const std::function<std::vector<double>(const std::vector<double>&, double)>& carried,
+                      const std::vector<double>& Ia, const std::vector<double>& Ra, double daBar, std::size_t first,
+                      std::size_t last, double EA_A0) {
+    const std::vector<double> back = zeroPhaseLowPass(r.stressBack, o.equilibriumCutoff, sampling);
+    r.stressFrontLowPass = zeroPhaseLowPass(r.stressFront, o.equilibriumCutoff, sampling);
+    const double peak = *std::max_element(back.begin(), back.end());
+    for (std::size_t k = 0; k < back.size(); ++k)
+        r.equilibriumRatio.push_back(back[k] > 0.1 * peak ? r.stressFrontLowPass[k] / back[k] : 0.0);
+    // Mean and largest |1 - front/back| while the back force is above half its peak.
+    auto deviation = [&](const std::vector<double>& front, double& largest) {
+        double sum = 0, count = 0;
+        largest = 0;
+        for (std::size_t k = 0; k < back.size(); ++k)
+            if (back[k] >= 0.5 * peak) {
+                const double d = std::abs(1.0 - front[k] / back[k]);
+                sum += d;
+                count += 1;
+                largest = std::max(largest, d);
+            }
+        return count > 0 ? sum / count : std::numeric_limits<double>::infinity();
+    };
+    r.equilibriumMeanDeviation = deviation(r.stressFrontLowPass, r.equilibriumMaxDeviation);
+    r.equilibriumBarOnlyDeviation = r.equilibriumMeanDeviation;
+    if (o.alignment == Alignment::Record) {
+        const std::vector<double> Ib = carried(Ia, daBar), Rb = carried(Ra, -daBar);
+        std::vector<double> front(last - first);
+        for (std::size_t k = first; k < last; ++k) front[k - first] = EA_A0 * (Ib[k] + Rb[k]);
+        double largest = 0;
+        r.equilibriumBarOnlyDeviation = deviation(zeroPhaseLowPass(front, o.equilibriumCutoff, sampling), largest);
+    }
+    const bool onset = r.equilibriumMeanDeviation <= o.equilibriumThreshold;
+    const bool bar = r.equilibriumBarOnlyDeviation <= o.equilibriumThreshold;
+    r.equilibrated = onset && bar;
+    r.equilibrium = onset && bar ? "equilibrated" : !onset && !bar ? "not equilibrated" : "undecided";
+    const std::string both = o.alignment == Alignment::Record
+                                 ? num(r.equilibriumMeanDeviation) + " aligned on the reflection's arrival, " +
+                                       num(r.equilibriumBarOnlyDeviation) + " aligned on the bar's travel time"
+                                 : num(r.equilibriumMeanDeviation);
+    if (r.equilibrium == "not equilibrated")
+        r.warnings.push_back("force equilibrium not reached: mean |1 - front/back| = " + both + " > threshold " +
+                             num(o.equilibriumThreshold) +
+                             " while the back-face force is above half its peak; the stress-strain curve is not valid");
+    else if (r.equilibrium == "undecided")
+        r.warnings.push_back("force equilibrium undecided: mean |1 - front/back| = " + both + ", threshold " +
+                             num(o.equilibriumThreshold) + "; the two alignments differ by " +
+                             num(std::abs(r.reflectionLag) * 1e6) + " us: measure " + farName +
+                             "'s distance to the specimen face (it decides between a rig-file error and a slow specimen)");
+}
+
+} // namespace
+
+ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& time,
+                               const std::map<std::string, std::vector<double>>& strains,
+                               const ShtbReductionOptions& o, const std::string& name) {
+    const auto st = rig.stations(name + " (rig)");
+    const std::size_t n = time.size();
+    const double dt = checkedStep(st, time, strains, o, name);
+
+    ShtbReductionResult r;
+    r.waveSpeed = rig.waveSpeed;
+    r.waveSpeedSource = rig.waveSpeedSource();
+    const double c = rig.waveSpeed;
+    const double sampling = 1.0 / dt;
+    Strains sig = zeroedSignals(st, time, strains, o, name, sampling, r);
 
     const double spacingRig = st.far->distance - st.near->distance;
     if (spacingRig / c / dt < 1.0)
@@ -265,51 +338,7 @@ ShtbReductionResult reduceShtb(const ShtbRig& rig, const std::vector<double>& ti
         r.stressMean.push_back(0.5 * EA_A0 * (I[k] + R[k] + T[k]));
     }
 
-    // Force equilibrium on low-passed face forces.
-    const std::vector<double> back = zeroPhaseLowPass(r.stressBack, o.equilibriumCutoff, sampling);
-    r.stressFrontLowPass = zeroPhaseLowPass(r.stressFront, o.equilibriumCutoff, sampling);
-    const double peak = *std::max_element(back.begin(), back.end());
-    for (std::size_t k = 0; k < back.size(); ++k)
-        r.equilibriumRatio.push_back(back[k] > 0.1 * peak ? r.stressFrontLowPass[k] / back[k] : 0.0);
-    // Mean and largest |1 - front/back| while the back force is above half its peak.
-    auto deviation = [&](const std::vector<double>& front, double& largest) {
-        double sum = 0, count = 0;
-        largest = 0;
-        for (std::size_t k = 0; k < back.size(); ++k)
-            if (back[k] >= 0.5 * peak) {
-                const double d = std::abs(1.0 - front[k] / back[k]);
-                sum += d;
-                count += 1;
-                largest = std::max(largest, d);
-            }
-        return count > 0 ? sum / count : std::numeric_limits<double>::infinity();
-    };
-    r.equilibriumMeanDeviation = deviation(r.stressFrontLowPass, r.equilibriumMaxDeviation);
-    r.equilibriumBarOnlyDeviation = r.equilibriumMeanDeviation;
-    if (o.alignment == Alignment::Record) {
-        const std::vector<double> Ib = carried(Ia, daBar), Rb = carried(Ra, -daBar);
-        std::vector<double> front(last - first);
-        for (std::size_t k = first; k < last; ++k) front[k - first] = EA_A0 * (Ib[k] + Rb[k]);
-        double largest = 0;
-        r.equilibriumBarOnlyDeviation = deviation(zeroPhaseLowPass(front, o.equilibriumCutoff, sampling), largest);
-    }
-    const bool onset = r.equilibriumMeanDeviation <= o.equilibriumThreshold;
-    const bool bar = r.equilibriumBarOnlyDeviation <= o.equilibriumThreshold;
-    r.equilibrated = onset && bar;
-    r.equilibrium = onset && bar ? "equilibrated" : !onset && !bar ? "not equilibrated" : "undecided";
-    const std::string both = o.alignment == Alignment::Record
-                                 ? num(r.equilibriumMeanDeviation) + " aligned on the reflection's arrival, " +
-                                       num(r.equilibriumBarOnlyDeviation) + " aligned on the bar's travel time"
-                                 : num(r.equilibriumMeanDeviation);
-    if (r.equilibrium == "not equilibrated")
-        r.warnings.push_back("force equilibrium not reached: mean |1 - front/back| = " + both + " > threshold " +
-                             num(o.equilibriumThreshold) +
-                             " while the back-face force is above half its peak; the stress-strain curve is not valid");
-    else if (r.equilibrium == "undecided")
-        r.warnings.push_back("force equilibrium undecided: mean |1 - front/back| = " + both + ", threshold " +
-                             num(o.equilibriumThreshold) + "; the two alignments differ by " +
-                             num(std::abs(r.reflectionLag) * 1e6) + " us: measure " + st.far->name +
-                             "'s distance to the specimen face (it decides between a rig-file error and a slow specimen)");
+    judgeEquilibrium(r, o, sampling, st.far->name, carried, Ia, Ra, daBar, first, last, EA_A0);
 
     const double t0 = crossingTime(r.time, r.strain, o.plasticRateFrom);
     const double t1 = crossingTime(r.time, r.strain, o.plasticRateTo);
