@@ -17,10 +17,12 @@
 #include <map>
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace bedflow::material::cli {
 namespace {
@@ -31,7 +33,7 @@ struct JcFitSettings {
     double modulus = 0; //- [MPa], for --strain-measure total
     bool skipUnitChecks = false;
     int bootstrap = 200;
-    std::string lsDynaCard, abaqusCard;
+    std::string lsDynaCard, abaqusCard, fracture;
     double taylorQuinney = 0, adiabaticRate = 10; //- beta [-] (0 = isothermal), from this rate on [1/s]
     double density = 0, cardModulus = 0, poissonRatio = 0.3, specificHeat = 0; //- kg/m^3, MPa, -, J/(kg K)
     unsigned bootstrapSeed = 1;
@@ -156,8 +158,47 @@ void writeCards(const JcFitSettings& s, const JohnsonCookFitResult& fit, const J
     const double rho = s.density * 1e-12;            // tonne/mm^3
     const double G = s.cardModulus / (2 * (1 + s.poissonRatio));
     const double cp = s.specificHeat * 1e6;          // mm^2/(s^2 K)
+    // Fracture constants from a jc-fracture result: identified ones as they
+    // are; with one triaxiality only the bracket D1 + D2 exp(D3 eta) is
+    // known, written as D1 with D2 = D3 = 0 (no triaxiality dependence: an
+    // assumption, said in the card); unidentified D4, D5 as 0.
+    std::array<double, 5> D{0, 0, 0, 0, 0};
+    std::string fractureNote = " no fracture constants (D1-D5 = 0: no failure);";
+    if (!s.fracture.empty()) {
+        std::ifstream in(s.fracture);
+        if (!in) throw InputError::atKey("jc-fit (command line)", "--fracture", s.fracture, "a readable jc-fracture result JSON");
+        nlohmann::json f;
+        try {
+            in >> f;
+        } catch (const nlohmann::json::exception& e) {
+            throw InputError(s.fracture + ": not valid JSON (" + std::string(e.what()) + "); allowed: the --out of jc-fracture");
+        }
+        auto value = [&](const std::string& key) -> std::optional<double> {
+            if (!f.contains(key) || !f[key].is_object() || !f[key].contains("value"))
+                throw InputError(s.fracture + ": missing key '" + key + ".value'; allowed: the --out of jc-fracture");
+            return f[key]["value"].is_number() ? std::optional<double>(f[key]["value"].get<double>()) : std::nullopt;
+        };
+        const auto d1 = value("D1"), d2 = value("D2"), d3 = value("D3"), d4 = value("D4"), d5 = value("D5");
+        fractureNote = " fracture from " + s.fracture +
+                       " (D3 for exp(D3 eta), eta = mean stress / equivalent stress, tension positive, as Johnson and Cook"
+                       " 1985: check the solver's sign of the triaxiality):";
+        if (d1 && d2 && d3) {
+            D[0] = *d1, D[1] = *d2, D[2] = *d3;
+        } else if (f.contains("levels") && f["levels"].size() == 1) {
+            D[0] = f["levels"][0]["D1_plus_D2_exp_D3_eta"]["value"].get<double>();
+            fractureNote += fmt::format(" one triaxiality ({:g}): D1 = the bracket {:g}, D2 = D3 = 0 (no triaxiality dependence"
+                                        " assumed);", f["levels"][0]["triaxiality"].get<double>(), D[0]);
+        } else {
+            throw InputError(s.fracture + ": D1-D3 not identified and not one triaxiality level; allowed: a fit with D1-D3, "
+                             "or with one triaxiality");
+        }
+        D[3] = d4.value_or(0.0);
+        D[4] = d5.value_or(0.0);
+        if (!d4) fractureNote += " D4 not identified, 0;";
+        if (!d5) fractureNote += " D5 not identified, 0;";
+    }
     const std::string origin = "fitted by material-analysis jc-fit from " + s.manifest +
-                               "; units tonne, mm, s, N, MPa, K; T* clamped below the reference;" + held;
+                               "; units tonne, mm, s, N, MPa, K; T* clamped below the reference;" + held + fractureNote;
     if (!s.lsDynaCard.empty()) {
         std::ofstream out(cli::staged(s.lsDynaCard, "--lsdyna-card"));
         auto row = [&out](std::initializer_list<double> v) {
@@ -174,9 +215,9 @@ void writeCards(const JcFitSettings& s, const JohnsonCookFitResult& fit, const J
         out << "$        a         b         n         c         m        tm        tr      epso\n";
         row({p[0], p[1], p[2], p[3], p[4], ref.meltingTemperature, ref.temperature, ref.strainRate});
         out << "$       cp        pc     spall        it        d1        d2        d3        d4\n";
-        row({cp, 0, 0, 0, 0, 0, 0, 0});
+        row({cp, 0, 0, 0, D[0], D[1], D[2], D[3]});
         out << "$       d5\n";
-        row({0});
+        row({D[4]});
         out << "*END\n";
         if (!out) throw InputError(s.lsDynaCard + ": write failed (--lsdyna-card)");
     }
@@ -189,6 +230,11 @@ void writeCards(const JcFitSettings& s, const JohnsonCookFitResult& fit, const J
                            ref.temperature)
             << "*RATE DEPENDENT, TYPE=JOHNSON COOK\n" << fmt::format("{:g}, {:g}\n", p[3], ref.strainRate);
         if (s.specificHeat > 0) out << "*SPECIFIC HEAT\n" << fmt::format("{:g},\n", cp);
+        if (!s.fracture.empty())
+            out << "*DAMAGE INITIATION, CRITERION=JOHNSON COOK\n"
+                << "** Abaqus writes d1 + d2 exp(-d3 eta): d3 = -D3\n"
+                << fmt::format("{:g}, {:g}, {:g}, {:g}, {:g}, {:g}, {:g}, {:g}\n", D[0], D[1], -D[2], D[3], D[4],
+                               ref.meltingTemperature, ref.temperature, ref.strainRate);
         if (!out) throw InputError(s.abaqusCard + ": write failed (--abaqus-card)");
     }
 }
@@ -469,6 +515,7 @@ void addJcFit(CLI::App& app) {
                     "adiabatic heating: fraction beta of plastic work turned into heat (e.g. 0.9), applied to curves at "
                     "or above --adiabatic-rate before fitting; needs --density and --specific-heat");
     sub->add_option("--adiabatic-rate", s->adiabaticRate, "curves at or above this strain rate heat up [1/s] (default 10)");
+    sub->add_option("--fracture", s->fracture, "for the cards: a jc-fracture result JSON (D1-D5)");
     sub->add_option("--density", s->density, "for the cards and --taylor-quinney: density [kg/m^3]");
     sub->add_option("--elastic-modulus", s->cardModulus, "for the cards: Young's modulus [MPa]");
     sub->add_option("--poisson-ratio", s->poissonRatio, "for the cards: Poisson's ratio (default 0.3)");

@@ -145,6 +145,14 @@ awk -v A="$A" 'prev ~ /^\$ +a +b/ {a = substr($0, 1, 10) + 0; if (a == 0 || (a -
     {prev = $0} END {exit (bad || !seen)}' jc.k || fail "jc_cards: LS-DYNA card's A does not match the fit ($A)"
 grep -q '^\*PLASTIC, HARDENING=JOHNSON COOK' jc.inp || fail "jc_cards: no Abaqus Johnson-Cook plasticity"
 grep -q 'm not identified from the data, held at 1' jc.k || fail "jc_cards: the held m is not said"
+# Fracture constants into the cards: tension only gives D1 = the bracket, D2 = D3 = 0.
+awk 'BEGIN {print "triaxiality,strain_rate,temperature,failure_strain"; print "0.3333,1,293,0.8"; print "0.3333,1,293,0.82"; print "0.3333,100,293,0.85"; print "0.3333,100,293,0.86"}' > fail.csv
+"$app" jc-fracture --failures fail.csv --reference-rate 1 --reference-temperature 293 --melting-temperature 1700 --out fr.json > /dev/null || fail "jc-fracture"
+expectAccepted jc_cards_fracture jc.k $jc --curves m_replicates.csv --bootstrap 0 --lsdyna-card jc.k --abaqus-card jc.inp \
+    --density 7800 --elastic-modulus 200000 --fracture fr.json
+grep -q 'D1 = the bracket 0.8' jc.k || fail "jc_cards_fracture: the bracket is not D1: $(head -1 jc.k)"
+grep -q '^\*DAMAGE INITIATION, CRITERION=JOHNSON COOK' jc.inp || fail "jc_cards_fracture: no Abaqus damage initiation"
+
 expectRefusal jc_cards_modified "--lsdyna-card.*--model original" jc2.k $jc --curves m_replicates.csv --model modified \
     --lsdyna-card jc2.k --density 7800 --elastic-modulus 200000
 
