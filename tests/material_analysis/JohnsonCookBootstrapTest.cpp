@@ -10,8 +10,11 @@
 // their mean relative width is below 30 % for C and m, on 3 rates x 4
 // temperatures spanning 307 K; over a 60 K range, m is covered or reported
 // unidentifiable at least 17 times in 20. The residual-based (asymptotic)
-// intervals are printed beside them, not judged.
+// intervals are printed beside them, not judged. The modified model's 12
+// coefficients, fitted to the same (original-law) data, have true values
+// A0 = A, B0 = B, n0 = n and 0 for the rest; the same 17-of-20 bar.
 #include "bedflow/material/JohnsonCookFit.hpp"
+#include "bedflow/material/ModifiedJohnsonCook.hpp"
 
 #include <gtest/gtest.h>
 
@@ -106,4 +109,39 @@ TEST(JohnsonCookBootstrap, OneCurvePerConditionCannotEstimateScatter) {
     const JohnsonCookBootstrap b = bootstrapJohnsonCook(single, reference, {}, fit);
     EXPECT_FALSE(b.possible);
     EXPECT_NE(b.reason.find("one curve per test condition"), std::string::npos);
+}
+
+TEST(JohnsonCookBootstrap, ModifiedModelCoefficientIntervalsCoverTheTruth) {
+    const double t[12] = {truth[0], 0, 0, 0, truth[1], 0, 0, 0, truth[2], 0, 0, 0};
+    int covered[12] = {};
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        const auto curves = specimens(seed, {293.0, 400.0, 500.0, 600.0});
+        JohnsonCookFitOptions o;
+        o.minPlasticStrain = 0.005;
+        const JohnsonCookFitResult fit = fitJohnsonCook(curves, reference, o);
+        const ModifiedJohnsonCookFitResult mod = fitModifiedJohnsonCook(curves, reference, fit, o);
+        auto coefficients = [](const ModifiedJohnsonCookParameters& p) {
+            std::vector<double> v;
+            for (const auto* a : {&p.A, &p.B, &p.n}) v.insert(v.end(), a->begin(), a->end());
+            return v;
+        };
+        JohnsonCookFitOptions held = o;
+        held.holdC = fit.estimates[3].held;
+        held.holdM = fit.estimates[4].held;
+        held.judgeIdentifiability = false;
+        const ClusterBootstrap b = clusterBootstrap(
+            curves, coefficients(mod.parameters),
+            [&](const std::vector<FlowCurve>& sample) -> std::optional<std::vector<double>> {
+                const JohnsonCookFitResult orig = fitJohnsonCook(sample, reference, held);
+                return coefficients(fitModifiedJohnsonCook(sample, reference, orig, held).parameters);
+            },
+            {200, seed}, o.maxRelativeStandardError);
+        for (int j = 0; j < 12; ++j)
+            if (b.intervals[j].lower95 <= t[j] && t[j] <= b.intervals[j].upper95) ++covered[j];
+    }
+    const char* names[12] = {"A0", "A1", "A2", "A3", "B0", "B1", "B2", "B3", "n0", "n1", "n2", "n3"};
+    for (int j = 0; j < 12; ++j) {
+        std::cout << names[j] << ": bootstrap covers " << covered[j] << "/20\n";
+        EXPECT_GE(covered[j], 17) << names[j];
+    }
 }
