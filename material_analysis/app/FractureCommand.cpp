@@ -35,7 +35,7 @@ void run(const FractureSettings& s) {
     ref.validate("jc-fracture (command line)");
     const CsvTable t = CsvTable::read(s.failures, {"triaxiality", "strain_rate", "temperature", "failure_strain"});
     std::vector<FailurePoint> points;
-    const std::string skip = " (or --skip-unit-checks if it is right)";
+    const std::string& skip = unitCheckOverride;
     for (std::size_t k = 0; k < t.rows(); ++k) {
         const FailurePoint q{t.column("triaxiality")[k], t.column("strain_rate")[k], t.column("temperature")[k],
                              t.column("failure_strain")[k]};

@@ -46,7 +46,7 @@ std::vector<FlowCurve> readCurves(const JcFitSettings& s, const JohnsonCookRefer
                       cTemp = manifest.index("temperature");
     std::vector<FlowCurve> curves;
     std::map<std::string, std::size_t> seen; // file -> manifest line
-    const std::string skip = " (or --skip-unit-checks if it is right)";
+    const std::string& skip = unitCheckOverride;
     for (std::size_t r = 0; r < manifest.rows.size(); ++r) {
         const auto& row = manifest.rows[r];
         const std::size_t line = manifest.lines[r];
@@ -133,13 +133,15 @@ nlohmann::json curvesJson(const std::vector<CurveFitError>& curves, const std::v
     return list;
 }
 
-// Material cards in the (tonne, mm, s, N, MPa, K) unit system: the law as
-// fitted, held parameters at their held values with a comment saying so.
-void writeCards(const JcFitSettings& s, const JohnsonCookFitResult& fit, const JohnsonCookReference& ref) {
+// What the cards need besides the fit, checked before any fitting: the
+// material constants, and the fracture constants of a jc-fracture result.
+struct CardInputs {
+    std::array<double, 5> D{0, 0, 0, 0, 0};
+    std::string fractureNote;
+};
+
+CardInputs cardInputs(const JcFitSettings& s) {
     const std::string where = "jc-fit (command line)";
-    if (s.model != "original")
-        throw InputError::atKey(where, s.lsDynaCard.empty() ? "--abaqus-card" : "--lsdyna-card", "--model " + s.model,
-                                "--model original (the cards' Johnson-Cook is the original law)");
     if (!(s.density > 0 && s.density < 1e5))
         throw InputError::atKey(where, "--density", fmt::format("{:g}", s.density), "a density in kg/m^3, 0 < rho < 1e5");
     if (!(s.cardModulus > 1000 && s.cardModulus < 2e6))
@@ -150,26 +152,19 @@ void writeCards(const JcFitSettings& s, const JohnsonCookFitResult& fit, const J
     if (!(s.specificHeat >= 0))
         throw InputError::atKey(where, "--specific-heat", fmt::format("{:g}", s.specificHeat),
                                 "a specific heat >= 0 in J/(kg K) (0: not written)");
-    const auto p = fit.parameters.asArray();
-    std::string held;
-    for (int k = 0; k < 5; ++k)
-        if (fit.estimates[k].held)
-            held += fmt::format(" {} not identified from the data, held at {:g};", JohnsonCookParameters::names[k], p[k]);
-    const double rho = s.density * 1e-12;            // tonne/mm^3
-    const double G = s.cardModulus / (2 * (1 + s.poissonRatio));
-    const double cp = s.specificHeat * 1e6;          // mm^2/(s^2 K)
     // Fracture constants from a jc-fracture result: identified ones as they
     // are; with one triaxiality only the bracket D1 + D2 exp(D3 eta) is
     // known, written as D1 with D2 = D3 = 0 (no triaxiality dependence: an
     // assumption, said in the card); unidentified D4, D5 as 0.
-    std::array<double, 5> D{0, 0, 0, 0, 0};
-    std::string fractureNote = " no fracture constants (D1-D5 = 0: no failure);";
+    CardInputs in{{0, 0, 0, 0, 0}, " no fracture constants (D1-D5 = 0: no failure);"};
+    auto& D = in.D;
+    auto& fractureNote = in.fractureNote;
     if (!s.fracture.empty()) {
-        std::ifstream in(s.fracture);
-        if (!in) throw InputError::atKey("jc-fit (command line)", "--fracture", s.fracture, "a readable jc-fracture result JSON");
+        std::ifstream file(s.fracture);
+        if (!file) throw InputError::atKey("jc-fit (command line)", "--fracture", s.fracture, "a readable jc-fracture result JSON");
         nlohmann::json f;
         try {
-            in >> f;
+            file >> f;
         } catch (const nlohmann::json::exception& e) {
             throw InputError(s.fracture + ": not valid JSON (" + std::string(e.what()) + "); allowed: the --out of jc-fracture");
         }
@@ -197,6 +192,23 @@ void writeCards(const JcFitSettings& s, const JohnsonCookFitResult& fit, const J
         if (!d4) fractureNote += " D4 not identified, 0;";
         if (!d5) fractureNote += " D5 not identified, 0;";
     }
+    return in;
+}
+
+// Material cards in the (tonne, mm, s, N, MPa, K) unit system: the law as
+// fitted, held parameters at their held values with a comment saying so.
+void writeCards(const JcFitSettings& s, const JohnsonCookFitResult& fit, const JohnsonCookReference& ref,
+                const CardInputs& in) {
+    const auto& D = in.D;
+    const auto p = fit.parameters.asArray();
+    std::string held;
+    for (int k = 0; k < 5; ++k)
+        if (fit.estimates[k].held)
+            held += fmt::format(" {} not identified from the data, held at {:g};", JohnsonCookParameters::names[k], p[k]);
+    const double rho = s.density * 1e-12;            // tonne/mm^3
+    const double G = s.cardModulus / (2 * (1 + s.poissonRatio));
+    const double cp = s.specificHeat * 1e6;          // mm^2/(s^2 K)
+    const std::string& fractureNote = in.fractureNote;
     const std::string origin = "fitted by material-analysis jc-fit from " + s.manifest +
                                "; units tonne, mm, s, N, MPa, K; T* clamped below the reference;" + held + fractureNote;
     if (!s.lsDynaCard.empty()) {
@@ -271,7 +283,7 @@ void run(const JcFitSettings& s) {
         for (auto& c : curves)
             if (c.strainRate >= s.adiabaticRate) {
                 applyTaylorQuinney(c, s.taylorQuinney, s.density, s.specificHeat);
-                const double rise = c.temperatureAlong.empty() ? 0.0 : c.temperatureAlong.back() - c.temperature;
+                const double rise = c.temperatureAlong.back() - c.temperature;
                 if (c.temperatureAlong.back() >= ref.meltingTemperature)
                     throw InputError(c.name + ": the Taylor-Quinney temperature reaches " +
                                      fmt::format("{:g} K", c.temperatureAlong.back()) + ", the melting temperature " +
@@ -281,6 +293,8 @@ void run(const JcFitSettings& s) {
     if ((!s.lsDynaCard.empty() || !s.abaqusCard.empty()) && s.model != "original")
         throw InputError::atKey("jc-fit (command line)", s.lsDynaCard.empty() ? "--abaqus-card" : "--lsdyna-card",
                                 "--model " + s.model, "--model original (the cards' Johnson-Cook is the original law)");
+    const bool cards = !s.lsDynaCard.empty() || !s.abaqusCard.empty();
+    const CardInputs cardIn = cards ? cardInputs(s) : CardInputs{};
     if (s.bootstrap < 0)
         throw InputError::atKey("jc-fit (command line)", "--bootstrap", std::to_string(s.bootstrap),
                                 "a number of resamples >= 0 (0 = intervals from the residuals only)");
@@ -405,10 +419,7 @@ void run(const JcFitSettings& s) {
                     const auto& arr = *x == 'A' ? p.A : *x == 'B' ? p.B : p.n;
                     best.push_back(arr[k]);
                 }
-            JohnsonCookFitOptions o = s.options;
-            o.holdC = fit.estimates[3].held;
-            o.holdM = fit.estimates[4].held;
-            o.judgeIdentifiability = false;
+            const JohnsonCookFitOptions o = resampleOptions(s.options, fit);
             const ClusterBootstrap mb = clusterBootstrap(
                 curves, best,
                 [&](const std::vector<FlowCurve>& sample) -> std::optional<std::vector<double>> {
@@ -441,7 +452,7 @@ void run(const JcFitSettings& s) {
         problems.push_back("the modified fit's solver did not converge (" + toString(mod->summary.status) + ": " +
                            mod->summary.message + ")");
     j["problems"] = problems;
-    if (!s.lsDynaCard.empty() || !s.abaqusCard.empty()) writeCards(s, fit, ref);
+    if (cards) writeCards(s, fit, ref, cardIn);
     std::ofstream out(cli::staged(s.out, "--out"));
     if (!out) throw InputError(s.out + ": cannot open the file for writing (--out)");
     out << j.dump(2) << '\n';

@@ -2,6 +2,7 @@
 #include "Commands.hpp"
 
 #include "bedflow/material/CsvTable.hpp"
+#include "bedflow/material/FlowCurve.hpp"
 #include "bedflow/material/InputError.hpp"
 #include "bedflow/material/ShtbReduction.hpp"
 #include "bedflow/material/ShtbSynth.hpp"
@@ -203,15 +204,13 @@ struct ShtbBatchSettings {
 // Back-face stress at `strain` on the loading branch (strain kept where it
 // exceeds every earlier value, so ring-up wiggles do not fold the curve).
 double stressAt(const ShtbReductionResult& r, double strain) {
-    double top = -INFINITY, e0 = 0, s0 = 0;
-    bool have = false;
+    double e0 = -INFINITY, s0 = 0; // the last point kept
     for (std::size_t k = 0; k < r.strain.size(); ++k) {
-        if (!(r.strain[k] > top)) continue;
-        if (have && r.strain[k] >= strain)
+        if (!(r.strain[k] > e0)) continue;
+        if (std::isfinite(e0) && r.strain[k] >= strain)
             return s0 + (strain - e0) / (r.strain[k] - e0) * (r.stressBack[k] - s0);
-        top = e0 = r.strain[k];
+        e0 = r.strain[k];
         s0 = r.stressBack[k];
-        have = true;
     }
     return NAN;
 }
@@ -261,22 +260,13 @@ void runShtbBatch(ShtbBatchSettings& s) {
                  {&it.r.time, &it.r.strain, &it.r.strainRate, &it.r.stressBack, &it.r.stressFrontLowPass});
         items.push_back(std::move(it));
     }
-    // Conditions: same temperature (0.5 K), mean plastic strain rates within a factor 1.25.
-    std::vector<std::vector<std::size_t>> groups;
-    for (std::size_t i = 0; i < items.size(); ++i) {
-        bool placed = false;
-        for (auto& g : groups) {
-            const auto& a = items[g.front()];
-            const double ra = a.r.meanPlasticStrainRate, rb = items[i].r.meanPlasticStrainRate;
-            if (std::abs(a.temperature - items[i].temperature) < 0.5 && std::isfinite(ra) && std::isfinite(rb) &&
-                std::abs(std::log(ra / rb)) < std::log(1.25)) {
-                g.push_back(i);
-                placed = true;
-                break;
-            }
-        }
-        if (!placed) groups.push_back({i});
+    // Conditions by temperature and measured mean plastic strain rate.
+    std::vector<double> temperatures, rates;
+    for (const auto& it : items) {
+        temperatures.push_back(it.temperature);
+        rates.push_back(it.r.meanPlasticStrainRate);
     }
+    const auto groups = testConditions(temperatures, rates);
     nlohmann::json j;
     j["manifest"] = s.manifest;
     j["rig"] = s.rig;
@@ -383,7 +373,7 @@ void addShtb(CLI::App& app) {
     sub->add_option("--equilibrium-threshold", s->options.equilibriumThreshold, "mean |1 - front/back| allowed [-]");
     sub->add_option("--plot", s->plot, "draw stress-strain into this PNG (needs gnuplot)");
     sub->add_option("--plot-waves", s->plotWaves,
-                    "draw the waves at the specimen faces and both face forces against time into this PNG (needs gnuplot)");
+                    "draw the waves at the specimen faces and the front-face force against time into this PNG (needs gnuplot)");
     sub->add_option("--alignment", s->alignment,
                     "record (default: travel times from the pulses), bar-only (from the incident pulse between the "
                     "input gauges only) or rig (the rig file's distances and c)")

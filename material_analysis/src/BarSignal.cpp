@@ -136,11 +136,6 @@ Pretrigger findPretrigger(const std::vector<double>& x, std::size_t margin) {
     for (std::size_t k = 0; k < p.end; ++k) ss += (x[k] - p.offset) * (x[k] - p.offset);
     p.noise = std::sqrt(ss / p.end);
     for (double v : x) p.peak = std::max(p.peak, std::abs(v - p.offset));
-    for (std::size_t k = p.start; k < x.size(); ++k)
-        if (std::abs(x[k] - p.offset) >= 0.5 * p.peak) {
-            p.sign = x[k] > p.offset ? 1 : -1;
-            break;
-        }
     return p;
 }
 

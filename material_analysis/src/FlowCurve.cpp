@@ -22,6 +22,24 @@ FlowCurve window(const FlowCurve& curve, double minPlasticStrain, double maxPlas
     return out;
 }
 
+std::vector<std::vector<std::size_t>> testConditions(const std::vector<double>& T, const std::vector<double>& rate) {
+    std::vector<std::vector<std::size_t>> groups;
+    for (std::size_t i = 0; i < T.size(); ++i) {
+        bool placed = false;
+        for (auto& g : groups) {
+            const std::size_t j = g.front();
+            if (std::abs(T[j] - T[i]) < 0.5 && std::isfinite(rate[j]) && std::isfinite(rate[i]) &&
+                std::abs(std::log(rate[j] / rate[i])) < std::log(1.25)) {
+                g.push_back(i);
+                placed = true;
+                break;
+            }
+        }
+        if (!placed) groups.push_back({i});
+    }
+    return groups;
+}
+
 void applyTaylorQuinney(FlowCurve& c, double beta, double density, double specificHeat) {
     c.temperatureAlong.assign(c.plasticStrain.size(), c.temperature);
     double heat = 0; // [J/m^3]

@@ -323,21 +323,12 @@ ClusterBootstrap clusterBootstrap(const std::vector<FlowCurve>& curves, const st
                                   const BootstrapOptions& bootstrap, double maxRse) {
     ClusterBootstrap out;
     out.intervals.resize(best.size());
-    // Conditions: same temperature (0.5 K), rates within a factor 1.25.
-    std::vector<std::vector<std::size_t>> groups;
-    for (std::size_t i = 0; i < curves.size(); ++i) {
-        bool placed = false;
-        for (auto& g : groups) {
-            const FlowCurve& first = curves[g.front()];
-            if (std::abs(first.temperature - curves[i].temperature) < 0.5 &&
-                std::abs(std::log(first.strainRate / curves[i].strainRate)) < std::log(1.25)) {
-                g.push_back(i);
-                placed = true;
-                break;
-            }
-        }
-        if (!placed) groups.push_back({i});
+    std::vector<double> temperatures, rates;
+    for (const auto& c : curves) {
+        temperatures.push_back(c.temperature);
+        rates.push_back(c.strainRate);
     }
+    const auto groups = testConditions(temperatures, rates);
     out.conditions = groups.size();
     double sizes = 0;
     for (const auto& g : groups)
@@ -401,18 +392,23 @@ ClusterBootstrap clusterBootstrap(const std::vector<FlowCurve>& curves, const st
     return out;
 }
 
+JohnsonCookFitOptions resampleOptions(const JohnsonCookFitOptions& options, const JohnsonCookFitResult& full) {
+    JohnsonCookFitOptions o = options;
+    o.holdC = full.estimates[kC].held;
+    o.holdM = full.estimates[kM].held;
+    o.judgeIdentifiability = false;
+    return o;
+}
+
 JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
                                           const JohnsonCookReference& reference,
                                           const JohnsonCookFitOptions& options,
                                           const JohnsonCookFitResult& full,
                                           const BootstrapOptions& bootstrap) {
-    JohnsonCookFitOptions o = options;
-    o.holdC = full.estimates[kC].held;
-    o.holdM = full.estimates[kM].held;
-    o.judgeIdentifiability = false;
+    const JohnsonCookFitOptions o = resampleOptions(options, full);
     const auto bestArray = full.parameters.asArray();
     const std::vector<double> best(bestArray.begin(), bestArray.end());
-    const ClusterBootstrap c = clusterBootstrap(
+    JohnsonCookBootstrap out = clusterBootstrap(
         curves, best,
         [&](const std::vector<FlowCurve>& sample) -> std::optional<std::vector<double>> {
             const JohnsonCookFitResult r = fitJohnsonCook(sample, reference, o);
@@ -421,24 +417,15 @@ JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
             return std::vector<double>(p.begin(), p.end());
         },
         bootstrap, options.maxRelativeStandardError);
-    JohnsonCookBootstrap out;
-    out.possible = c.possible;
-    out.reason = c.reason;
-    out.resamples = c.resamples;
-    out.failedResamples = c.failedResamples;
-    out.conditions = c.conditions;
-    out.replicatedConditions = c.replicatedConditions;
-    out.widening = c.widening;
-    for (int j = 0; j < kParameters; ++j) {
-        out.intervals[j] = c.intervals.empty() ? BootstrapInterval{} : c.intervals[j];
+    for (int j = 0; j < kParameters; ++j)
         if (full.estimates[j].held) {
-            out.intervals[j] = BootstrapInterval{};
-            out.intervals[j].held = true;
-            out.intervals[j].identifiable = false;
-            out.intervals[j].standardError = std::numeric_limits<double>::infinity();
-            out.intervals[j].lower95 = out.intervals[j].upper95 = best[j];
+            auto& iv = out.intervals[j];
+            iv = BootstrapInterval{};
+            iv.held = true;
+            iv.identifiable = false;
+            iv.standardError = std::numeric_limits<double>::infinity();
+            iv.lower95 = iv.upper95 = best[j];
         }
-    }
     return out;
 }
 

@@ -54,7 +54,7 @@ double checkedStep(const ShtbRig::Stations& st, const std::vector<double>& time,
     if (n < 16)
         throw InputError::atLine(name, 0, "", std::to_string(n) + " rows", "at least 16 samples");
     const double dt = (time.back() - time.front()) / (n - 1);
-    const std::string skip = " (or --skip-unit-checks if it is right)";
+    const std::string& skip = unitCheckOverride;
     if (o.unitChecks && dt > 1e-4)
         throw InputError(name + ", column time_s: a sampling step of " + num(dt) +
                          " s is not allowed; allowed: seconds, a step of at most 1e-4 s (a bar pulse lasts about a "
@@ -77,7 +77,7 @@ double checkedStep(const ShtbRig::Stations& st, const std::vector<double>& time,
 Strains zeroedSignals(const ShtbRig::Stations& st, const std::vector<double>& time, const Strains& strains,
                       const ShtbReductionOptions& o, const std::string& name, double sampling,
                       ShtbReductionResult& r) {
-    const std::string skip = " (or --skip-unit-checks if it is right)";
+    const std::string& skip = unitCheckOverride;
     std::map<std::string, std::vector<double>> raw;
     for (const StrainGauge* g : {st.far, st.near, st.output}) {
         raw[g->name] = strains.at(g->name);

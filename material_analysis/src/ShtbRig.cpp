@@ -141,7 +141,7 @@ ShtbRig ShtbRig::read(const std::string& file, bool unitChecks) {
 }
 
 void ShtbRig::checkUnits(const std::string& file) const {
-    const std::string skip = " (or --skip-unit-checks if it is right)";
+    const std::string& skip = unitCheckOverride;
     struct Length {
         std::string key;
         double value, largest;
@@ -176,7 +176,7 @@ ShtbRig ShtbRig::study() {
     ShtbRig r;
     r.waveSpeed = 5020.0;
     r.waveSpeedGiven = true;
-    r.gauges = {{"gauge_0", BarSide::Input, 1.5}, {"gauge_1", BarSide::Input, 0.5}, {"gauge_2", BarSide::Output, 0.5}};
+    r.gauges = {{"gauge_0", BarSide::Input, 1.5, {}}, {"gauge_1", BarSide::Input, 0.5, {}}, {"gauge_2", BarSide::Output, 0.5, {}}};
     return r;
 }
 

@@ -125,10 +125,7 @@ TEST(JohnsonCookBootstrap, ModifiedModelCoefficientIntervalsCoverTheTruth) {
             for (const auto* a : {&p.A, &p.B, &p.n}) v.insert(v.end(), a->begin(), a->end());
             return v;
         };
-        JohnsonCookFitOptions held = o;
-        held.holdC = fit.estimates[3].held;
-        held.holdM = fit.estimates[4].held;
-        held.judgeIdentifiability = false;
+        const JohnsonCookFitOptions held = resampleOptions(o, fit);
         const ClusterBootstrap b = clusterBootstrap(
             curves, coefficients(mod.parameters),
             [&](const std::vector<FlowCurve>& sample) -> std::optional<std::vector<double>> {

@@ -40,7 +40,7 @@ std::vector<FlowCurve> synthesizeCurves(const JohnsonCookLaw& law, const std::ve
             a.elasticModulus = modulus;
             const TensileTestResult r = analyseTensileTest(t.engineeringStrain, t.engineeringStress, a, "synthetic");
             curves.push_back({"T" + std::to_string(T) + "_rate" + std::to_string(rate), rate, T,
-                              r.plasticStrain, r.trueStress});
+                              r.plasticStrain, r.trueStress, {}});
         }
     return curves;
 }

@@ -46,9 +46,9 @@ ShtbRig rigFor(const LumpedShtb& p) {
     rig.gaugeLength = p.gaugeLength;
     rig.specimenWidth = 0.007;
     rig.specimenThickness = p.area / 0.007;
-    rig.gauges = {{"gauge_0", BarSide::Input, p.farGauge},
-                  {"gauge_1", BarSide::Input, p.nearGauge},
-                  {"gauge_2", BarSide::Output, p.outputGauge}};
+    rig.gauges = {{"gauge_0", BarSide::Input, p.farGauge, {}},
+                  {"gauge_1", BarSide::Input, p.nearGauge, {}},
+                  {"gauge_2", BarSide::Output, p.outputGauge, {}}};
     return rig;
 }
 

@@ -62,15 +62,13 @@ double meanOf(const std::vector<double>& x, std::size_t n);
 //- a provisional level (median of the first 16 samples) is removed, the
 //- pulse start detected on what is left, and the window ends `margin`
 //- samples before it. offset and noise are the window's mean and standard
-//- deviation; peak the largest |x - offset|, sign that of the first
-//- excursion past half the peak (+1 or -1, 0 for a flat record).
+//- deviation; peak the largest |x - offset|.
 struct Pretrigger {
     std::size_t end = 0;     //- window [0, end)
     std::size_t start = 0;   //- pulse start (sample)
     double offset = 0.0;
     double noise = 0.0;
     double peak = 0.0;
-    int sign = 0;
     double headNoise = 0.0;  //- rms about the provisional level, first 16 samples
     double headPeak = 0.0;   //- largest |x - provisional level|
 };

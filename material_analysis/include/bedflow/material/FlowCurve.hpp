@@ -19,6 +19,12 @@ struct FlowCurve {
     double temperatureAt(std::size_t k) const { return temperatureAlong.empty() ? temperature : temperatureAlong[k]; }
 };
 
+//- Test conditions: indices grouped by temperature (within 0.5 K) and strain
+//- rate (within a factor 1.25; a non-finite rate stays alone), in order of
+//- first appearance.
+std::vector<std::vector<std::size_t>> testConditions(const std::vector<double>& temperatures,
+                                                     const std::vector<double>& strainRates);
+
 //- Taylor-Quinney heating of an adiabatic test: T(eps_p) = T0 + beta/(rho c)
 //- integral sigma d eps_p (trapezoidal, from the first point, sigma in MPa,
 //- rho in kg/m^3, c in J/(kg K)); fills curve.temperatureAlong.

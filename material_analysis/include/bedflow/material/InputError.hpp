@@ -11,6 +11,9 @@
 
 namespace bedflow::material {
 
+//- Appended to a refusal that a unit check made: how to accept the input.
+inline const std::string unitCheckOverride = " (or --skip-unit-checks if it is right)";
+
 class InputError : public std::runtime_error {
 public:
     explicit InputError(const std::string& message) : std::runtime_error(message) {}

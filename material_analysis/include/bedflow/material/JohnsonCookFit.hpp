@@ -117,14 +117,6 @@ struct BootstrapInterval {
     bool held = false;
 };
 
-struct JohnsonCookBootstrap {
-    bool possible = false;
-    std::string reason;                     //- why not, when not possible
-    int resamples = 0, failedResamples = 0; //- a resample whose solver failed is left out
-    std::size_t conditions = 0, replicatedConditions = 0;
-    double widening = 1.0;                  //- sqrt(k/(k-1))
-    std::array<BootstrapInterval, 5> intervals;
-};
 
 //- The same resampling for any fit: `refit` returns the parameters fitted to
 //- a resample (nullopt: the fit failed), `best` those of the full data.
@@ -140,6 +132,12 @@ ClusterBootstrap clusterBootstrap(const std::vector<FlowCurve>& curves, const st
                                   const std::function<std::optional<std::vector<double>>(const std::vector<FlowCurve>&)>& refit,
                                   const BootstrapOptions& bootstrap, double maxRelativeStandardError);
 
+//- Options that refit a resample as the full fit was made: its held C and
+//- m, and no new identifiability decisions.
+JohnsonCookFitOptions resampleOptions(const JohnsonCookFitOptions& options, const JohnsonCookFitResult& full);
+
+//- Intervals of A, B, n, C, m (held ones: held, not identifiable).
+using JohnsonCookBootstrap = ClusterBootstrap;
 JohnsonCookBootstrap bootstrapJohnsonCook(const std::vector<FlowCurve>& curves,
                                           const JohnsonCookReference& reference,
                                           const JohnsonCookFitOptions& options,
